@@ -1,0 +1,39 @@
+# `make demo` and `make test` both create .venv on first use.
+PY ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test lint bench figures networks clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install --upgrade --quiet pip
+	$(BIN)/python -m pip install --quiet -e '.[dev,ray]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/lexsumo run scenarios/jaywalker_infeasible.toml --method time-scale --out out/demo
+	$(BIN)/lexsumo report out/demo -o out/demo/report.html
+
+test: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+bench: $(STAMP)
+	$(BIN)/lexsumo bench solvers --json out/bench_solvers.json
+	$(BIN)/lexsumo bench planner --json out/bench_planner.json
+	$(BIN)/lexsumo bench sim --json out/bench_sim.json
+	$(BIN)/lexsumo bench batch --json out/bench_batch.json
+
+figures: $(STAMP)
+	$(BIN)/lexsumo figures --out out/figures
+
+networks: $(STAMP)
+	$(BIN)/python -m lexsumo.sumo.netbuild
+
+clean:
+	rm -rf out build *.egg-info

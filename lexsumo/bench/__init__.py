@@ -1,0 +1,1 @@
+"""Benchmarks: ``lexsumo bench solvers|planner|sim|batch`` (commands, not timed tests)."""

@@ -1,0 +1,21 @@
+"""``lexsumo bench NAME [--json FILE]``: dispatch to ``lexsumo.bench.NAME.main``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+
+BENCHES = ("solvers", "planner", "sim", "batch")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="run a benchmark and print a table (optionally JSON rows)")
+    p.add_argument("name", choices=BENCHES)
+    p.add_argument("--json", metavar="FILE", help="write the rows as a JSON list")
+    p.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    mod = importlib.import_module(f"lexsumo.bench.{args.name}")
+    return int(mod.main(args) or 0)
