@@ -7,11 +7,12 @@ import pathlib
 import re
 import subprocess
 import sys
+import tokenize
 
 PKG = pathlib.Path(__file__).resolve().parents[1] / "lexsumo"
 SUMO_MODULES = {"libsumo", "traci", "sumolib", "sumo"}
 GENERIC = {"rulebook.py", "solvers.py", "linesearch.py", "schedules.py", "scalarise.py"}
-DRIVING_WORDS = re.compile(r"\b(vehicles?|lanes?|pedestrians?|sumo|traffic)\b")
+DRIVING_WORDS = re.compile(r"(vehicle|lane|pedestrian|(?<!lex)sumo|traffic)")
 DRIVING_NO_SUMO = {"dynamics.py", "scene.py", "planner.py", "offline.py"}
 
 
@@ -25,6 +26,12 @@ def _imports(path: pathlib.Path) -> set[str]:
             names.add(node.module.split(".")[0] if not node.module.startswith("lexsumo") else
                       node.module)
     return names
+
+
+def _identifiers(path: pathlib.Path) -> set[str]:
+    """Names used in the code (docstrings and comments may mention what the core is not)."""
+    with path.open("rb") as fh:
+        return {t.string for t in tokenize.tokenize(fh.readline) if t.type == tokenize.NAME}
 
 
 def test_only_sumo_package_imports_sumo() -> None:
@@ -48,7 +55,7 @@ def test_generic_core_knows_nothing_of_driving() -> None:
         lexsumo_deps = {m for m in imported if m.startswith("lexsumo")}
         allowed = {"lexsumo", "lexsumo._config"} | {f"lexsumo.{g[:-3]}" for g in GENERIC}
         assert lexsumo_deps <= allowed, f"{name} imports {sorted(lexsumo_deps - allowed)}"
-        words = set(DRIVING_WORDS.findall(path.read_text().lower()))
+        words = {w for w in _identifiers(path) if DRIVING_WORDS.search(w.lower())}
         assert not words, f"{name} mentions {sorted(words)}: the core must stay generic"
 
 
