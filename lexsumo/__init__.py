@@ -11,14 +11,26 @@ from lexsumo import _config  # noqa: F401  (float64 before any JAX array exists)
 
 __version__ = "0.1.0"
 
-try:  # the core lands in rulebook.py / solvers.py
-    from lexsumo.rulebook import (  # noqa: F401
-        Rule,
-        Rulebook,
-        get_rule,
-        register_rule,
-        rule_names,
-    )
-    from lexsumo.solvers import METHODS, SolveResult, make_solver, solve  # noqa: F401
-except ImportError:  # pragma: no cover - only while the core is being built
-    pass
+from lexsumo.rulebook import (  # noqa: E402
+    RANK_TOL,
+    Rule,
+    Rulebook,
+    get_rule,
+    register_rule,
+    rule_names,
+)
+from lexsumo.solvers import METHODS, Solver, SolveResult, make_solver, solve  # noqa: E402
+
+__all__ = [
+    "METHODS",
+    "RANK_TOL",
+    "Rule",
+    "Rulebook",
+    "SolveResult",
+    "Solver",
+    "get_rule",
+    "make_solver",
+    "register_rule",
+    "rule_names",
+    "solve",
+]
