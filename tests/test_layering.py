@@ -11,7 +11,8 @@ import tokenize
 
 PKG = pathlib.Path(__file__).resolve().parents[1] / "lexsumo"
 SUMO_MODULES = {"libsumo", "traci", "sumolib", "sumo"}
-GENERIC = {"rulebook.py", "solvers.py", "linesearch.py", "schedules.py", "scalarise.py"}
+GENERIC = {"rulebook.py", "solvers.py", "linesearch.py", "schedules.py", "scalarise.py",
+           "descent.py", "preemptive.py"}
 DRIVING_WORDS = re.compile(r"(vehicle|lane|pedestrian|(?<!lex)sumo|traffic)")
 DRIVING_NO_SUMO = {"dynamics.py", "scene.py", "planner.py", "offline.py"}
 
