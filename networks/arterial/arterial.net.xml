@@ -4,7 +4,7 @@
 
 <net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-400.00,-200.00,400.00,200.00" origBoundary="-400.00,-200.00,400.00,200.00" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-550.00,-200.00,550.00,200.00" origBoundary="-550.00,-200.00,550.00,200.00" projParameter="!"/>
 
     <type id="arterial" priority="4" numLanes="2" speed="13.89" width="3.20" sidewalkWidth="2.00"/>
     <type id="side" priority="2" numLanes="1" speed="13.89" width="3.20" sidewalkWidth="2.00"/>
@@ -104,7 +104,7 @@
         <lane id=":c_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="-3.20,-10.40 -5.20,-10.40 -7.20,-8.40 -7.20,-6.40 -5.98,-6.51 -4.98,-6.84 -4.20,-7.40 -3.64,-8.18 -3.31,-9.18"/>
     </edge>
     <edge id=":e0_w0" function="walkingarea">
-        <lane id=":e0_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="400.00,6.40 400.00,8.40 400.00,-8.40 400.00,-6.40"/>
+        <lane id=":e0_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="550.00,6.40 550.00,8.40 550.00,-8.40 550.00,-6.40"/>
     </edge>
     <edge id=":e1_0" function="internal">
         <lane id=":e1_0_0" index="0" disallow="pedestrian" speed="13.89" length="4.00" width="3.20" shape="152.00,4.80 148.00,4.80"/>
@@ -134,7 +134,7 @@
         <lane id=":s0_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="3.20,-200.00 5.20,-200.00 -5.20,-200.00 -3.20,-200.00"/>
     </edge>
     <edge id=":w0_w0" function="walkingarea">
-        <lane id=":w0_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="-400.00,-6.40 -400.00,-8.40 -400.00,8.40 -400.00,6.40"/>
+        <lane id=":w0_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="-550.00,-6.40 -550.00,-8.40 -550.00,8.40 -550.00,6.40"/>
     </edge>
     <edge id=":w1_0" function="internal">
         <lane id=":w1_0_0" index="0" disallow="pedestrian" speed="13.89" length="4.00" width="3.20" shape="-148.00,4.80 -152.00,4.80"/>
@@ -159,9 +159,9 @@
     </edge>
 
     <edge id="-M0" from="w1" to="w0" priority="4" type="arterial">
-        <lane id="-M0_0" index="0" allow="pedestrian" speed="13.89" length="248.00" width="2.00" shape="-152.00,7.40 -400.00,7.40"/>
-        <lane id="-M0_1" index="1" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="-152.00,4.80 -400.00,4.80"/>
-        <lane id="-M0_2" index="2" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="-152.00,1.60 -400.00,1.60">
+        <lane id="-M0_0" index="0" allow="pedestrian" speed="13.89" length="398.00" width="2.00" shape="-152.00,7.40 -550.00,7.40"/>
+        <lane id="-M0_1" index="1" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="-152.00,4.80 -550.00,4.80"/>
+        <lane id="-M0_2" index="2" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="-152.00,1.60 -550.00,1.60">
             <neigh lane="M0_2"/>
         </lane>
     </edge>
@@ -180,9 +180,9 @@
         </lane>
     </edge>
     <edge id="-M3" from="e0" to="e1" priority="4" type="arterial">
-        <lane id="-M3_0" index="0" allow="pedestrian" speed="13.89" length="248.00" width="2.00" shape="400.00,7.40 152.00,7.40"/>
-        <lane id="-M3_1" index="1" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="400.00,4.80 152.00,4.80"/>
-        <lane id="-M3_2" index="2" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="400.00,1.60 152.00,1.60">
+        <lane id="-M3_0" index="0" allow="pedestrian" speed="13.89" length="398.00" width="2.00" shape="550.00,7.40 152.00,7.40"/>
+        <lane id="-M3_1" index="1" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="550.00,4.80 152.00,4.80"/>
+        <lane id="-M3_2" index="2" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="550.00,1.60 152.00,1.60">
             <neigh lane="M3_2"/>
         </lane>
     </edge>
@@ -199,9 +199,9 @@
         </lane>
     </edge>
     <edge id="M0" from="w0" to="w1" priority="4" type="arterial">
-        <lane id="M0_0" index="0" allow="pedestrian" speed="13.89" length="248.00" width="2.00" shape="-400.00,-7.40 -152.00,-7.40"/>
-        <lane id="M0_1" index="1" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="-400.00,-4.80 -152.00,-4.80"/>
-        <lane id="M0_2" index="2" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="-400.00,-1.60 -152.00,-1.60">
+        <lane id="M0_0" index="0" allow="pedestrian" speed="13.89" length="398.00" width="2.00" shape="-550.00,-7.40 -152.00,-7.40"/>
+        <lane id="M0_1" index="1" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="-550.00,-4.80 -152.00,-4.80"/>
+        <lane id="M0_2" index="2" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="-550.00,-1.60 -152.00,-1.60">
             <neigh lane="-M0_2"/>
         </lane>
     </edge>
@@ -220,9 +220,9 @@
         </lane>
     </edge>
     <edge id="M3" from="e1" to="e0" priority="4" type="arterial">
-        <lane id="M3_0" index="0" allow="pedestrian" speed="13.89" length="248.00" width="2.00" shape="152.00,-7.40 400.00,-7.40"/>
-        <lane id="M3_1" index="1" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="152.00,-4.80 400.00,-4.80"/>
-        <lane id="M3_2" index="2" disallow="pedestrian" speed="13.89" length="248.00" width="3.20" shape="152.00,-1.60 400.00,-1.60">
+        <lane id="M3_0" index="0" allow="pedestrian" speed="13.89" length="398.00" width="2.00" shape="152.00,-7.40 550.00,-7.40"/>
+        <lane id="M3_1" index="1" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="152.00,-4.80 550.00,-4.80"/>
+        <lane id="M3_2" index="2" disallow="pedestrian" speed="13.89" length="398.00" width="3.20" shape="152.00,-1.60 550.00,-1.60">
             <neigh lane="-M3_2"/>
         </lane>
     </edge>
@@ -268,7 +268,7 @@
         <request index="16" response="000000000000000000" foes="000000011111000010" cont="0"/>
         <request index="17" response="000000000000000000" foes="000011111000110001" cont="0"/>
     </junction>
-    <junction id="e0" type="dead_end" x="400.00" y="0.00" incLanes="M3_0 M3_1 M3_2" intLanes="" shape="400.00,0.00 400.00,-8.40 400.00,0.00"/>
+    <junction id="e0" type="dead_end" x="550.00" y="0.00" incLanes="M3_0 M3_1 M3_2" intLanes="" shape="550.00,0.00 550.00,-8.40 550.00,0.00"/>
     <junction id="e1" type="priority" x="150.00" y="0.00" incLanes="-M3_0 -M3_1 -M3_2 M2_0 M2_1 M2_2 :e1_w1_0" intLanes=":e1_0_0 :e1_0_1 :e1_2_0 :e1_2_1 :e1_c0_0" shape="152.00,8.40 152.00,-8.40 148.00,-8.40 148.00,8.40">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
@@ -278,7 +278,7 @@
     </junction>
     <junction id="n0" type="dead_end" x="0.00" y="200.00" incLanes="S1_0 S1_1" intLanes="" shape="0.00,200.00 5.20,200.00 0.00,200.00"/>
     <junction id="s0" type="dead_end" x="0.00" y="-200.00" incLanes="-S0_0 -S0_1" intLanes="" shape="0.00,-200.00 -5.20,-200.00 0.00,-200.00"/>
-    <junction id="w0" type="dead_end" x="-400.00" y="0.00" incLanes="-M0_0 -M0_1 -M0_2" intLanes="" shape="-400.00,0.00 -400.00,8.40 -400.00,0.00"/>
+    <junction id="w0" type="dead_end" x="-550.00" y="0.00" incLanes="-M0_0 -M0_1 -M0_2" intLanes="" shape="-550.00,0.00 -550.00,8.40 -550.00,0.00"/>
     <junction id="w1" type="priority" x="-150.00" y="0.00" incLanes="-M1_0 -M1_1 -M1_2 M0_0 M0_1 M0_2 :w1_w1_0" intLanes=":w1_0_0 :w1_0_1 :w1_2_0 :w1_2_1 :w1_c0_0" shape="-148.00,8.40 -148.00,-8.40 -152.00,-8.40 -152.00,8.40">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
