@@ -34,6 +34,7 @@ __all__ = [
     "get_rule",
     "rule_names",
     "rank_of_levels",
+    "select_best",
 ]
 
 
@@ -70,18 +71,41 @@ def rank_of_levels(lv: Any, tol: float = RANK_TOL) -> Any:
     return xp.where(xp.any(bad, axis=-1), xp.argmax(bad, axis=-1), n)
 
 
+def select_best(lv: Any, f: Any, tol: float = RANK_TOL) -> Any:
+    """Index of the lexicographically best row of ``lv (K, N)``; ties -> lower ``f (K,)``,
+    then lower index. Traceable."""
+    xp = jnp if isinstance(lv, jax.Array) else np
+    keep = xp.ones(lv.shape[0], dtype=bool)
+    for j in range(lv.shape[1]):
+        col = xp.where(keep, lv[:, j], xp.inf)
+        keep = keep & (lv[:, j] <= xp.min(col) + tol)
+    return xp.argmin(xp.where(keep, f, xp.inf))
+
+
 class Rulebook:
     """An ordered sequence of levels, most important first.
 
     ``Rulebook([Rule("a", fa), (Rule("b", fb), Rule("c", fc)), Rule("d", fd)])`` has
     4 rules in 3 levels; the tuple is one level of equal priority.
 
+    ``prepare`` (optional, traceable) maps the decision to what the rules see:
+    ``z = prepare(x)`` or ``prepare(x, data)``, then every rule is called on ``z``
+    instead of ``x`` (e.g. one shared trajectory rollout instead of one per rule; XLA
+    does not reliably merge the duplicates). All methods still take the decision x.
+
     Attributes: ``rules`` (flat, rulebook order), ``names``, ``levels`` (rule indices
     per level), ``n_rules``, ``n_levels``, ``level_matrix`` ``(n_rules, n_levels)``
-    0/1 matrix mapping rule violations to level sums.
+    0/1 matrix mapping rule violations to level sums, ``prepare``.
     """
 
-    def __init__(self, levels: Sequence[Rule | Sequence[Rule]]) -> None:
+    def __init__(
+        self,
+        levels: Sequence[Rule | Sequence[Rule]],
+        prepare: Callable[..., Any] | None = None,
+    ) -> None:
+        if prepare is not None and not callable(prepare):
+            raise ValueError(f"Rulebook: prepare must be callable or None, got {prepare!r}")
+        self.prepare = prepare
         if isinstance(levels, Rule) or not isinstance(levels, Sequence) or not levels:
             raise ValueError("Rulebook: expected a non-empty sequence of levels (Rule or tuple)")
         rules: list[Rule] = []
@@ -119,8 +143,14 @@ class Rulebook:
         return self.n_levels
 
     # -- evaluation ---------------------------------------------------------------
+    def _prepared(self, x: Any, data: Any) -> Any:
+        if self.prepare is None:
+            return x
+        return self.prepare(x) if data is None else self.prepare(x, data)
+
     def _raw(self, x: Any, data: Any = None) -> tuple[Any, ...]:
-        return tuple(r(x, data) for r in self.rules)
+        z = self._prepared(x, data)
+        return tuple(r(z, data) for r in self.rules)
 
     def eval_jax(self, x: Any, data: Any = None) -> jax.Array:
         """Traceable per-rule violations ``(n_rules,)`` float64 (use inside jit).
@@ -129,8 +159,9 @@ class Rulebook:
         ValueError naming the rule otherwise.
         """
         outs = []
+        z = self._prepared(x, data)
         for r in self.rules:
-            out = r(x, data)
+            out = r(z, data)
             shape = jnp.shape(out)
             dtype = jnp.result_type(out)
             if shape != ():

@@ -35,7 +35,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from lexsumo.descent import DescentConfig, descend
-from lexsumo.rulebook import RANK_TOL, Rulebook
+from lexsumo.rulebook import RANK_TOL, Rulebook, select_best
 
 METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
 
@@ -88,17 +88,6 @@ class SolveResult:
     violations_all: np.ndarray
     rank_all: np.ndarray
     f_all: np.ndarray
-
-
-def select_best(lv: Any, f: Any, tol: float = RANK_TOL) -> Any:
-    """Index of the lexicographically best row of ``lv (K, N)``; ties -> lower ``f (K,)``,
-    then lower index. Traceable."""
-    xp = jnp if isinstance(lv, jax.Array) else np
-    keep = xp.ones(lv.shape[0], dtype=bool)
-    for j in range(lv.shape[1]):
-        col = xp.where(keep, lv[:, j], xp.inf)
-        keep = keep & (lv[:, j] <= xp.min(col) + tol)
-    return xp.argmin(xp.where(keep, f, xp.inf))
 
 
 def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
