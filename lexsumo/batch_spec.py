@@ -135,7 +135,9 @@ def _seeds(raw: dict[str, Any], where: Path) -> list[int]:
     if value is None:
         raise ValueError(f"{where}: missing key 'seeds' (a non-empty list of integers >= 0)")
     if not isinstance(value, list) or not value:
-        raise ValueError(f"{where}: key 'seeds' must be a non-empty list of integers, got {value!r}")
+        raise ValueError(
+            f"{where}: key 'seeds' must be a non-empty list of integers, got {value!r}"
+        )
     for i, s in enumerate(value):
         if isinstance(s, bool) or not isinstance(s, int) or s < 0:
             raise ValueError(f"{where}: key 'seeds[{i}]' must be an integer >= 0, got {s!r}")
@@ -191,7 +193,9 @@ def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>") -> BatchSpec:
 
     overrides = raw.get("overrides", {})
     if not isinstance(overrides, dict):
-        raise ValueError(f"{where}: key 'overrides' must be a table of dotted keys, got {overrides!r}")
+        raise ValueError(
+            f"{where}: key 'overrides' must be a table of dotted keys, got {overrides!r}"
+        )
     overrides = _flatten(overrides)
     if "duration" in raw:
         d = raw["duration"]
@@ -201,7 +205,9 @@ def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>") -> BatchSpec:
 
     grid = raw.get("grid", {})
     if not isinstance(grid, dict):
-        raise ValueError(f"{where}: key 'grid' must be a table of dotted keys -> lists, got {grid!r}")
+        raise ValueError(
+            f"{where}: key 'grid' must be a table of dotted keys -> lists, got {grid!r}"
+        )
     grid = _flatten(grid)
     for k, values in grid.items():
         if not isinstance(values, list) or not values:
