@@ -31,8 +31,8 @@ NETWORKS_DIR = Path(__file__).resolve().parents[2] / "networks"
 _HEADER = re.compile(r"<!--.*?-->\s*", re.DOTALL)
 
 
-def netconvert_binary() -> str:
-    """Path of the installed SUMO wheel's ``netconvert``.
+def wheel_binary(name: str) -> str:
+    """Path of a binary (``netconvert``, ``sumo``, ...) of the installed SUMO wheel.
 
     Looks in the ``sumo`` package's ``bin`` folder first, then next to the running
     Python (a virtualenv's ``bin``). Raises ``FileNotFoundError`` if neither has it.
@@ -41,20 +41,25 @@ def netconvert_binary() -> str:
     try:
         import sumo  # the eclipse-sumo wheel
 
-        candidates.append(os.path.join(sumo.SUMO_HOME, "bin", "netconvert"))
+        candidates.append(os.path.join(sumo.SUMO_HOME, "bin", name))
     except ImportError:
         pass
-    candidates.append(os.path.join(os.path.dirname(sys.executable), "netconvert"))
+    candidates.append(os.path.join(os.path.dirname(sys.executable), name))
     for path in candidates:
         if os.path.isfile(path) and os.access(path, os.X_OK):
             return path
-    found = shutil.which("netconvert", path=os.path.dirname(sys.executable))
+    found = shutil.which(name, path=os.path.dirname(sys.executable))
     if found:
         return found
     raise FileNotFoundError(
-        "netconvert of the eclipse-sumo wheel not found (pip install eclipse-sumo); looked at "
+        f"{name} of the eclipse-sumo wheel not found (pip install eclipse-sumo); looked at "
         + ", ".join(candidates)
     )
+
+
+def netconvert_binary() -> str:
+    """Path of the installed SUMO wheel's ``netconvert``."""
+    return wheel_binary("netconvert")
 
 
 def available(networks_dir: Path = NETWORKS_DIR) -> list[str]:
