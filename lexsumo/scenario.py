@@ -583,7 +583,8 @@ def apply_overrides(scenario: Scenario, overrides: dict[str, Any]) -> Scenario:
                 node = node[part]
             else:
                 if not isinstance(node, dict):
-                    raise ValueError(f"{file}: override key '{key}': '{where}' is not a table")
+                    parent = ".".join(str(p) for p in parts[:depth])
+                    raise ValueError(f"{file}: override key '{key}': '{parent}' is not a table")
                 node = node.setdefault(part, {})
         last = parts[-1]
         if isinstance(last, int):
@@ -593,7 +594,8 @@ def apply_overrides(scenario: Scenario, overrides: dict[str, Any]) -> Scenario:
         elif isinstance(node, dict):
             node[last] = copy.deepcopy(value)
         else:
-            raise ValueError(f"{file}: override key '{key}': parent is not a table")
+            parent = ".".join(str(p) for p in parts[:-1])
+            raise ValueError(f"{file}: override key '{key}': '{parent}' is not a table")
     return scenario_from_dict(raw, file)
 
 
