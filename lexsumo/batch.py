@@ -143,6 +143,7 @@ def _finish_run_json(tmp: Path, task: RunTask, result: Any, error: BaseException
         "wall_s": round(wall_s, 3),
         "host": platform.node(),
         "pid": os.getpid(),
+        "python": sys.executable,
     }
     _write_json_atomic(path, data)
     return data
