@@ -121,6 +121,21 @@ def _record_failure(task: RunTask, runs_dir: Path, exc: BaseException) -> dict[s
     return commit_files(runs_dir, outcome)
 
 
+def _check_reachable(address: str, timeout: float = 5.0) -> None:
+    """Fail fast (ValueError) when ``HOST:PORT`` does not accept TCP connections."""
+    import socket
+
+    host, sep, port = address.rpartition(":")
+    if not sep or "://" in address or not port.isdigit():
+        return  # "auto", "ray://..." etc.: leave it to ray.init
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout):
+            pass
+    except OSError as exc:
+        raise ValueError(f"--address {address}: cannot connect to a Ray cluster ({exc})"
+                         ) from None
+
+
 def _ray_execute(task: RunTask) -> dict[str, Any]:
     """Ray task body: run in a node-local temporary directory, return the files."""
     return execute_run(task, None)
@@ -143,6 +158,8 @@ def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
         raise ValueError("--backend ray: ray is not installed (pip install 'lexsumo[ray]')"
                          ) from None
     started = False
+    if address and not ray.is_initialized():
+        _check_reachable(address)
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
         if address:
