@@ -1,0 +1,415 @@
+"""EgoController: lexsumo drives one vehicle inside any libsumo/traci loop.
+
+Usage (the user's own loop; works with ``import traci as sumo_module`` too)::
+
+    import libsumo
+    from lexsumo.sumo.controller import EgoController
+
+    libsumo.start(["sumo", "-c", "my.sumocfg"])
+    ctrl = EgoController("ego", {"method": "time-scale"}, sumo_module=libsumo)
+    while libsumo.simulation.getMinExpectedNumber() > 0 and not ctrl.finished:
+        libsumo.simulationStep()
+        row = ctrl.step()          # None until the ego is taken over
+    libsumo.close()
+
+``step()`` must be called once after every ``simulationStep()``. At time ``t`` it
+perceives the SUMO state (Scene in the ego's local frame), plans, integrates the
+first input over one SUMO step with lexsumo's bicycle model and commands the pose
+for ``t + dt`` with ``vehicle.moveToXY`` (applied by SUMO during the next step),
+plus the speed so that followers react. The ego's continuous state is lexsumo's;
+SUMO's read-back (which SUMO recomputes from the jump and clips) is never used.
+
+``method="sumo"`` observes instead: SUMO's driver drives and the same rules are
+evaluated on the motion reconstructed from successive SUMO poses.
+
+Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed", "teleported",
+"sumo_error"}``; arrival at the route's end sets ``finished`` and ``end_reason =
+"arrived"``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import time
+from typing import Any
+
+import numpy as np
+
+from lexsumo.scene import EgoState, world_to_local
+from lexsumo.sumo.network import NetworkGeometry, RoutePath, load_network
+from lexsumo.sumo.pedestrians import Jaywalker
+from lexsumo.sumo.perceive import Perception, angle_from_yaw, footprints_overlap, yaw_from_angle
+
+KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exact pose / off-road
+ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
+EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
+
+
+class EgoFault(RuntimeError):
+    """The ego was lost (removed, teleported) or SUMO failed; ``reason`` says which."""
+
+    def __init__(self, reason: str, message: str) -> None:
+        super().__init__(message)
+        self.reason = reason
+
+
+def make_planner(planner: Any) -> Any:
+    """A Planner from a Planner, a PlannerConfig, a ``[planner]`` dict or None."""
+    if hasattr(planner, "plan") and hasattr(planner, "evaluate_motion"):
+        return planner
+    from lexsumo.planner import Planner, PlannerConfig
+
+    if planner is None:
+        planner = {}
+    if isinstance(planner, dict):
+        planner = PlannerConfig.from_dict(planner)
+    return Planner(planner)
+
+
+def _vehicle_params(planner: Any) -> Any:
+    from lexsumo.dynamics import VehicleParams
+
+    for obj in (planner, getattr(planner, "config", None)):
+        for name in ("params", "vehicle"):
+            p = getattr(obj, name, None)
+            if isinstance(p, VehicleParams):
+                return p
+            if isinstance(p, dict):
+                return VehicleParams.from_dict(p)
+    return VehicleParams()
+
+
+_INTEGRATORS: dict[tuple, Any] = {}
+
+
+def make_integrator(params: Any, dt: float) -> Any:
+    """``f(state (4,), u (2,)) -> state (4,)``: exact bicycle step over ``dt`` (jitted once)."""
+    key = (params, float(dt))
+    f = _INTEGRATORS.get(key)
+    if f is None:
+        import jax
+
+        from lexsumo import dynamics
+
+        jf = jax.jit(lambda s, u: dynamics.step(s, u[0], u[1], float(dt), params))
+        f = _INTEGRATORS[key] = lambda s, u: np.asarray(jf(np.asarray(s), np.asarray(u)))
+    return f
+
+
+class EgoController:
+    """Takes over (or observes) vehicle ``ego_id`` in a running SUMO.
+
+    Args:
+        ego_id: SUMO vehicle id.
+        planner: a ``lexsumo.planner.Planner``, a ``PlannerConfig``, a ``[planner]`` dict
+            or None (defaults). With ``method="sumo"`` only its rules are used.
+        sumo_module: the ``libsumo`` or ``traci`` module driving the simulation.
+        network: the ``.net.xml`` (default: SUMO's ``net-file`` option).
+        radius: m, perception radius for lanes and agents.
+        method: None (plan with the planner) or ``"sumo"`` (observe SUMO's driver).
+        takeover_time: s, take over at the first step at or after this time with the ego
+            present; None: as soon as it is present (on insertion).
+        start_lat: m, lateral offset (+ left) added to the pose at takeover.
+        init_speed: m/s, continuous speed at takeover (default: SUMO's speed).
+        extend_route: append the straightest successor edge whenever less than
+            ``EXTEND_AHEAD`` m of route remain (for demand vehicles with short routes).
+        jaywalkers: ``JaywalkerSpec``s (scenario schema) scripted by this controller.
+        replan_every: plan every k SUMO steps, executing the stored plan in between.
+    """
+
+    def __init__(
+        self,
+        ego_id: str,
+        planner: Any = None,
+        *,
+        sumo_module: Any = None,
+        network: str | None = None,
+        radius: float = 60.0,
+        method: str | None = None,
+        takeover_time: float | None = None,
+        start_lat: float = 0.0,
+        init_speed: float | None = None,
+        extend_route: bool = False,
+        jaywalkers: Any = (),
+        replan_every: int = 1,
+        vclass: str = "passenger",
+    ) -> None:
+        if sumo_module is None:
+            import libsumo as sumo_module
+        if replan_every < 1:
+            raise ValueError(f"replan_every: expected an integer >= 1, got {replan_every}")
+        self.sumo = sumo_module
+        self.ego_id = ego_id
+        self.planner = make_planner(planner)
+        self.params = _vehicle_params(self.planner)
+        self.rule_names = tuple(self.planner.rule_names)
+        self.method = method
+        self.observe = method == "sumo"
+        self.radius = float(radius)
+        self.takeover_time = takeover_time
+        self.start_lat = float(start_lat)
+        self.init_speed = init_speed
+        self.extend_route = extend_route
+        self.replan_every = int(replan_every)
+        self.vclass = vclass
+        if network is None:
+            from lexsumo.sumo.session import resolve_option_path
+
+            network = resolve_option_path(sumo_module, "net-file")
+            if network is None:
+                raise ValueError("network: not given and SUMO's net-file option is unknown")
+        self.net: NetworkGeometry = load_network(network)
+        self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
+        self.dt = float(sumo_module.simulation.getDeltaT())
+        self.integrate = make_integrator(self.params, self.dt)
+        self.active = False
+        self.finished = False
+        self.end_reason: str | None = None
+        self.takeover_at: float | None = None
+        self.state: EgoState | None = None
+        self.length = self.width = 0.0
+        self.route: RoutePath | None = None
+        self.perception: Perception | None = None
+        self._plan: Any = None
+        self._plan_t = 0.0
+        self._n = 0
+        self._prev: Any = None  # sumo method: (t, state, perceived, collision)
+        self._present = False
+
+    # ---------------------------------------------------------------- takeover
+    def _ego_present(self) -> bool:
+        if self._present:
+            return True
+        self._present = self.ego_id in self.sumo.vehicle.getIDList()
+        return self._present
+
+    def _sumo_pose(self) -> tuple[EgoState, str, int]:
+        tc = self.sumo.constants
+        r = self.sumo.vehicle.getSubscriptionResults(self.ego_id)
+        if not r:
+            raise KeyError(self.ego_id)
+        fx, fy = r[tc.VAR_POSITION][:2]
+        yaw = yaw_from_angle(r[tc.VAR_ANGLE])
+        x = fx - 0.5 * self.length * math.cos(yaw)
+        y = fy - 0.5 * self.length * math.sin(yaw)
+        return EgoState(x, y, yaw, float(r[tc.VAR_SPEED])), r[tc.VAR_ROAD_ID], r[tc.VAR_ROUTE_INDEX]
+
+    def _takeover(self, t: float) -> None:
+        v, tc = self.sumo.vehicle, self.sumo.constants
+        v.subscribe(self.ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ROAD_ID,
+                                  tc.VAR_ROUTE_INDEX])
+        self.length, self.width = float(v.getLength(self.ego_id)), float(v.getWidth(self.ego_id))
+        st, _, idx = self._sumo_pose()
+        if self.start_lat:
+            st = EgoState(st.x - self.start_lat * math.sin(st.yaw),
+                          st.y + self.start_lat * math.cos(st.yaw), st.yaw, st.v)
+        if self.init_speed is not None:
+            st = st._replace(v=float(self.init_speed))
+        self.state = st
+        edges = list(v.getRoute(self.ego_id))[max(idx, 0):]
+        lane_k = 0
+        try:
+            lane_id = v.getLaneID(self.ego_id)
+            if lane_id and not lane_id.startswith(":"):
+                lanes = self.net.edge_lanes[edges[0]]
+                usable = [i for i in lanes if self.vclass in self.net.lanes[i].allowed]
+                lane_k = usable.index(self.net.lane_index[lane_id])
+        except (ValueError, KeyError, IndexError):
+            lane_k = 0
+        self.route = RoutePath(self.net, edges, lane_k, self.vclass)
+        self.route.project(np.array([st.x, st.y]), window=1e9)
+        self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
+                                     self.vclass)
+        self.perception.subscribe()
+        if not self.observe:
+            v.setSpeedMode(self.ego_id, 0)  # no safe-speed / right-of-way clipping
+            v.setLaneChangeMode(self.ego_id, 0)  # SUMO must not change lanes under us
+            with contextlib.suppress(Exception):  # colour is cosmetic
+                v.setColor(self.ego_id, (255, 0, 255, 255))
+        self._maybe_extend()
+        self.active = True
+        self.takeover_at = t
+
+    def _maybe_extend(self) -> None:
+        if not self.extend_route or self.route is None:
+            return
+        added = []
+        while self.route.length - self.route._last_s < EXTEND_AHEAD:
+            nxt = self.net.straightest_next(self.route.edges[-1], self.vclass)
+            if nxt is None:
+                break
+            self.route.extend([nxt])
+            added.append(nxt)
+        if added:
+            v = self.sumo.vehicle
+            idx = v.getRouteIndex(self.ego_id)
+            old = list(v.getRoute(self.ego_id))
+            v.setRoute(self.ego_id, old[max(idx, 0):] + added)
+            assert self.perception is not None
+            self.perception.route_changed()
+
+    # -------------------------------------------------------------------- step
+    def step(self) -> dict | None:
+        """Advance the controller by one SUMO step; returns the step record or None."""
+        if self.finished:
+            return None
+        sim = self.sumo.simulation
+        t = float(sim.getTime())
+        if not self.active:
+            if self._ego_present() and (self.takeover_time is None
+                                        or t >= self.takeover_time - 1e-9):
+                self._takeover(t)
+            else:
+                self._update_jaywalkers(t, None)
+                return None
+        self._check_faults()
+        if self.observe:
+            return self._observe_step(t)
+        return self._control_step(t)
+
+    def _check_faults(self) -> None:
+        sim = self.sumo.simulation
+        if self.ego_id in sim.getStartingTeleportIDList():
+            raise EgoFault("teleported", f"ego {self.ego_id!r} was teleported by SUMO")
+        if not self.sumo.vehicle.getSubscriptionResults(self.ego_id):
+            if self.observe and self.ego_id in sim.getArrivedIDList():
+                return
+            raise EgoFault("ego_removed", f"ego {self.ego_id!r} left the simulation")
+
+    def _sumo_collision(self) -> bool:
+        for c in self.sumo.simulation.getCollisions():
+            if self.ego_id in (c.collider, c.victim):
+                return True
+        return False
+
+    def _update_jaywalkers(self, t: float, ego_xy: np.ndarray | None) -> None:
+        for j in self.jaywalkers:
+            j.update(self.sumo, t, self.dt, ego_xy)
+
+    def _control_step(self, t: float) -> dict:
+        assert self.state is not None and self.perception is not None and self.route is not None
+        st = self.state
+        sumo_coll = self._sumo_collision()
+        t0 = time.perf_counter()
+        per = self.perception.perceive(st, t)
+        own_coll = footprints_overlap(st, self.length, self.width, per.agents)
+        t1 = time.perf_counter()
+        k = self._n % self.replan_every
+        if k == 0 or self._plan is None:
+            self._plan = self.planner.plan(per.scene)
+            self._plan_t = t
+            plan_ms = float(getattr(self._plan, "plan_ms", (time.perf_counter() - t1) * 1e3))
+        else:
+            plan_ms = 0.0
+        plan = self._plan
+        u = np.asarray(plan.u, dtype=float).reshape(-1, 2)
+        p_dt = float(getattr(getattr(self.planner, "config", None), "dt", self.dt) or self.dt)
+        iu = min(int((t - self._plan_t + 1e-9) // p_dt), len(u) - 1)
+        u0 = u[iu]
+        t2 = time.perf_counter()
+        new = self.integrate(np.array([st.x, st.y, st.yaw, st.v]), u0)
+        new_st = EgoState(float(new[0]), float(new[1]), float(new[2]), float(new[3]))
+        loc = world_to_local(st, np.array([[new_st.x, new_st.y]]))[0]
+        motion = np.array([[0.0, 0.0, 0.0, st.v],
+                           [loc[0], loc[1], math.remainder(new_st.yaw - st.yaw, 2 * math.pi),
+                            new_st.v]])
+        t3 = time.perf_counter()
+        viol = self.planner.evaluate_motion(per.scene, motion, self.dt)
+        t4 = time.perf_counter()
+        self._actuate(new_st, float(u0[0]))
+        s_new, _ = self.route.project(np.array([new_st.x, new_st.y]))
+        if self.route.length - s_new <= 0.5 * self.length + ARRIVE_MARGIN:
+            self.finished, self.end_reason = True, "arrived"
+        else:
+            self._maybe_extend()
+        self._update_jaywalkers(t, np.array([new_st.x, new_st.y]))
+        t5 = time.perf_counter()
+        self.state = new_st
+        self._n += 1
+        row = {
+            "time": t, "x": st.x, "y": st.y, "heading": st.yaw, "speed": st.v,
+            "accel": float(u0[0]), "steer": float(u0[1]), "rank": int(plan.rank),
+            "plan_ms": plan_ms, "n_agents": int(per.n_agents),
+            "collision": bool(sumo_coll or own_coll),
+        }
+        for name in self.rule_names:
+            row[name] = float(viol[name])
+        row["fallback"] = bool(getattr(plan, "fallback", False))
+        row["sumo_collision"] = bool(sumo_coll)
+        row["route_s"] = float(per.route_s)
+        row["lat"] = float(per.route_lat)
+        row["_perceive_ms"] = (t1 - t0) * 1e3
+        row["_actuate_ms"] = ((t3 - t2) + (t5 - t4)) * 1e3
+        row["_eval_ms"] = (t4 - t3) * 1e3
+        return row
+
+    def _actuate(self, st: EgoState, accel: float) -> None:
+        """Command the pose ``st`` (centre) for the next step: front bumper + SUMO angle."""
+        v = self.sumo.vehicle
+        fx = st.x + 0.5 * self.length * math.cos(st.yaw)
+        fy = st.y + 0.5 * self.length * math.sin(st.yaw)
+        v.moveToXY(self.ego_id, "", -1, fx, fy, angle_from_yaw(st.yaw), KEEP_ROUTE)
+        v.setSpeed(self.ego_id, st.v)
+        v.setPreviousSpeed(self.ego_id, st.v, accel)  # followers see lexsumo's speed
+
+    def _observe_step(self, t: float) -> dict | None:
+        assert self.perception is not None and self.route is not None
+        gone = not self.sumo.vehicle.getSubscriptionResults(self.ego_id)
+        row = None
+        if gone:
+            st = None
+        else:
+            st, _, _ = self._sumo_pose()
+        if self._prev is not None and st is not None:
+            pt, pst, pper, pcoll = self._prev
+            loc = world_to_local(pst, np.array([[st.x, st.y]]))[0]
+            dyaw = math.remainder(st.yaw - pst.yaw, 2 * math.pi)
+            motion = np.array([[0.0, 0.0, 0.0, pst.v], [loc[0], loc[1], dyaw, st.v]])
+            dt = max(t - pt, 1e-9)
+            viol = self.planner.evaluate_motion(pper.scene, motion, dt)
+            row = {
+                "time": pt, "x": pst.x, "y": pst.y, "heading": pst.yaw, "speed": pst.v,
+                "accel": (st.v - pst.v) / dt, "steer": self._steer_estimate(pst.v, dyaw / dt),
+                "rank": -1, "plan_ms": 0.0, "n_agents": int(pper.n_agents),
+                "collision": bool(pcoll),
+            }
+            for name in self.rule_names:
+                row[name] = float(viol[name])
+            row["fallback"] = False
+            row["sumo_collision"] = bool(pcoll)
+            row["route_s"] = float(pper.route_s)
+            row["lat"] = float(pper.route_lat)
+            row["_perceive_ms"] = self._prev_perceive_ms
+            row["_actuate_ms"] = 0.0
+            row["_eval_ms"] = 0.0
+        if st is None:
+            self.finished, self.end_reason = True, "arrived"
+            return row
+        coll = self._sumo_collision()
+        t0 = time.perf_counter()
+        per = self.perception.perceive(st, t)
+        coll = coll or footprints_overlap(st, self.length, self.width, per.agents)
+        self._prev_perceive_ms = (time.perf_counter() - t0) * 1e3
+        self._prev = (t, st, per, coll)
+        self.state = st
+        self._update_jaywalkers(t, np.array([st.x, st.y]))
+        self._maybe_extend()
+        return row
+
+    def _steer_estimate(self, v: float, yaw_rate: float) -> float:
+        """Steering angle rad that the bicycle model needs for this yaw rate at speed v."""
+        if v < 0.1:
+            return 0.0
+        p = self.params
+        sb = float(np.clip(yaw_rate * p.l_r / v, -0.99, 0.99))
+        return math.atan(math.tan(math.asin(sb)) * (p.l_f + p.l_r) / p.l_r)
+
+    def close(self) -> None:
+        """Release subscriptions (SUMO itself is closed by whoever started it)."""
+        try:
+            if self.active:
+                self.sumo.vehicle.unsubscribeContext(
+                    self.ego_id, self.sumo.constants.CMD_GET_VEHICLE_VARIABLE, self.radius)
+        except Exception:
+            pass

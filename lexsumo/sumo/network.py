@@ -1,0 +1,341 @@
+"""Network geometry read once with sumolib and cached per network file.
+
+Holds every lane's centre polyline (world frame, m), width, speed limit and
+permissions as numpy arrays plus a uniform grid over the lane segments, so that
+"lanes within r of a point" costs tens of microseconds even on a city network.
+Also builds the ego's route centreline (:class:`RoutePath`), used for the goal
+point, arrival detection and route extension.
+
+Nothing here talks to a running SUMO: sumolib only parses the ``.net.xml``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+GRID_CELL = 25.0  # m, side of a spatial-grid cell
+MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
+
+_CACHE: dict[tuple[str, float], NetworkGeometry] = {}
+
+
+@dataclass
+class LaneGeom:
+    """One lane: ``shape (K, 2)`` m world, ``s (K,)`` cumulative arc length m."""
+
+    id: str
+    edge: str
+    index: int
+    shape: np.ndarray
+    s: np.ndarray
+    width: float
+    speed: float
+    length: float
+    internal: bool
+    allowed: frozenset = field(default_factory=frozenset)  # vClasses, empty = sidewalk etc.
+
+
+class NetworkGeometry:
+    """Lane geometry + topology of one SUMO network (read-only after construction)."""
+
+    def __init__(self, path: str | os.PathLike) -> None:
+        import sumolib  # only this package imports SUMO modules
+
+        self.path = Path(path)
+        try:
+            net = sumolib.net.readNet(str(self.path), withInternal=True)
+        except Exception as exc:  # broken XML, wrong root element, ...
+            msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise ValueError(f"{self.path}: cannot read SUMO network: {msg}") from exc
+        if not net.getEdges(withInternal=True):
+            raise ValueError(f"{self.path}: SUMO network has no edges")
+        self.offset = np.asarray(net.getLocationOffset(), dtype=float)
+        self.lanes: list[LaneGeom] = []
+        self.lane_index: dict[str, int] = {}
+        self.edge_lanes: dict[str, list[int]] = {}
+        self.edge_next: dict[str, list[str]] = {}  # normal edge -> normal successor edges
+        self.edge_allowed: dict[str, frozenset] = {}
+        self._via: dict[tuple[str, str], list[str]] = {}  # (from edge, to edge) -> internal lanes
+        for edge in net.getEdges(withInternal=True):
+            eid = edge.getID()
+            func = edge.getFunction()
+            if func in ("crossing", "walkingarea"):
+                continue
+            self.edge_lanes[eid] = []
+            allowed_e: set[str] = set()
+            for lane in edge.getLanes():
+                shape = np.asarray(lane.getShape(), dtype=float)[:, :2]
+                seg = np.linalg.norm(np.diff(shape, axis=0), axis=1)
+                s = np.concatenate([[0.0], np.cumsum(seg)])
+                allowed = frozenset(lane.getPermissions())
+                allowed_e |= allowed
+                lg = LaneGeom(
+                    id=lane.getID(), edge=eid, index=lane.getIndex(), shape=shape, s=s,
+                    width=float(lane.getWidth()), speed=float(lane.getSpeed()),
+                    length=float(s[-1]), internal=func == "internal", allowed=allowed,
+                )
+                self.lane_index[lg.id] = len(self.lanes)
+                self.edge_lanes[eid].append(len(self.lanes))
+                self.lanes.append(lg)
+            self.edge_allowed[eid] = frozenset(allowed_e)
+        for edge in net.getEdges(withInternal=False):
+            eid = edge.getID()
+            if eid not in self.edge_lanes:
+                continue
+            nxt = []
+            for to_edge, conns in edge.getOutgoing().items():
+                tid = to_edge.getID()
+                if tid not in self.edge_lanes:
+                    continue
+                nxt.append(tid)
+                vias: list[str] = []
+                for c in conns:
+                    via = c.getViaLaneID()
+                    for _ in range(8):  # follow the internal chain to the next normal edge
+                        if not via or via in vias or via not in self.lane_index:
+                            break
+                        vias.append(via)
+                        nxt_via = ""
+                        try:
+                            outs = net.getLane(via).getOutgoing()
+                        except Exception:  # sumolib without that internal lane
+                            outs = []
+                        for c2 in outs[:1]:
+                            nxt_via = c2.getViaLaneID() or ""
+                        via = nxt_via
+                self._via[(eid, tid)] = vias
+            self.edge_next[eid] = nxt
+        self._build_grid()
+
+    # ------------------------------------------------------------------ spatial
+    def _build_grid(self) -> None:
+        segs, owner = [], []
+        for i, lane in enumerate(self.lanes):
+            if lane.length < MIN_LANE_LENGTH or len(lane.shape) < 2:
+                continue
+            segs.append(np.hstack([lane.shape[:-1], lane.shape[1:]]))
+            owner.append(np.full(len(lane.shape) - 1, i))
+        self.seg = np.concatenate(segs) if segs else np.zeros((0, 4))  # (S, 4) x0 y0 x1 y1
+        self.seg_lane = np.concatenate(owner) if owner else np.zeros(0, dtype=int)
+        self.allowed_mask: dict[str, np.ndarray] = {}
+        lo = np.minimum(self.seg[:, :2], self.seg[:, 2:])
+        hi = np.maximum(self.seg[:, :2], self.seg[:, 2:])
+        self._origin = lo.min(axis=0) if len(lo) else np.zeros(2)
+        c_lo = np.floor((lo - self._origin) / GRID_CELL).astype(int)
+        c_hi = np.floor((hi - self._origin) / GRID_CELL).astype(int)
+        cells: dict[tuple[int, int], list[int]] = {}
+        for k in range(len(self.seg)):
+            for cx in range(c_lo[k, 0], c_hi[k, 0] + 1):
+                for cy in range(c_lo[k, 1], c_hi[k, 1] + 1):
+                    cells.setdefault((cx, cy), []).append(k)
+        self._cells = {c: np.asarray(v, dtype=int) for c, v in cells.items()}
+
+    def _mask_for(self, vclass: str) -> np.ndarray:
+        m = self.allowed_mask.get(vclass)
+        if m is None:
+            m = np.array([vclass in ln.allowed for ln in self.lanes], dtype=bool)
+            self.allowed_mask[vclass] = m
+        return m
+
+    def lanes_near(
+        self, xy: np.ndarray, radius: float, vclass: str = "passenger"
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Lanes usable by ``vclass`` with some point within ``radius`` m of ``xy (2,)``.
+
+        Returns ``(lane indices (n,), distances (n,) m)`` sorted by distance.
+        """
+        x, y = float(xy[0]), float(xy[1])
+        c0 = np.floor((np.array([x, y]) - radius - self._origin) / GRID_CELL).astype(int)
+        c1 = np.floor((np.array([x, y]) + radius - self._origin) / GRID_CELL).astype(int)
+        parts = [
+            self._cells[(cx, cy)]
+            for cx in range(c0[0], c1[0] + 1)
+            for cy in range(c0[1], c1[1] + 1)
+            if (cx, cy) in self._cells
+        ]
+        if not parts:
+            return np.zeros(0, dtype=int), np.zeros(0)
+        idx = np.unique(np.concatenate(parts))
+        idx = idx[self._mask_for(vclass)[self.seg_lane[idx]]]
+        if len(idx) == 0:
+            return np.zeros(0, dtype=int), np.zeros(0)
+        d = _point_seg_dist(np.array([x, y]), self.seg[idx])
+        lanes = self.seg_lane[idx]
+        order = np.lexsort((d, lanes))
+        lanes, d = lanes[order], d[order]
+        first = np.concatenate([[True], lanes[1:] != lanes[:-1]])
+        lanes, d = lanes[first], d[first]
+        keep = d <= radius
+        lanes, d = lanes[keep], d[keep]
+        o = np.argsort(d, kind="stable")
+        return lanes[o], d[o]
+
+    # ---------------------------------------------------------------- topology
+    def check_route(self, edges: list[str], what: str = "ego.route") -> None:
+        """Raise ValueError naming the first unknown or disconnected edge."""
+        if not edges:
+            raise ValueError(f"{what}: empty route")
+        for e in edges:
+            if e not in self.edge_lanes or e.startswith(":"):
+                raise ValueError(f"{what}: edge {e!r} is not in network {self.path.name}")
+        for a, b in zip(edges[:-1], edges[1:], strict=True):
+            if b not in self.edge_next.get(a, []):
+                raise ValueError(f"{what}: edge {b!r} does not follow {a!r} in {self.path.name}")
+
+    def route_lanes(self, edges: list[str]) -> set[int]:
+        """Lane indices whose direction matches the route: the lanes of its edges, the
+        internal lanes joining consecutive edges, and the lanes of the last edge's successors."""
+        out: set[int] = set()
+        for e in edges:
+            out.update(self.edge_lanes.get(e, []))
+        for a, b in zip(edges[:-1], edges[1:], strict=False):
+            out.update(self.lane_index[v] for v in self._via.get((a, b), []))
+        if edges:
+            for nxt in self.edge_next.get(edges[-1], []):
+                out.update(self.edge_lanes.get(nxt, []))
+                out.update(self.lane_index[v] for v in self._via.get((edges[-1], nxt), []))
+        return out
+
+    def drivable_lane(self, edge: str, k: int = 0, vclass: str = "passenger") -> int:
+        """Index (into ``lanes``) of the k-th lane of ``edge`` usable by vclass (clipped)."""
+        ok = [i for i in self.edge_lanes[edge] if vclass in self.lanes[i].allowed]
+        if not ok:
+            raise ValueError(f"edge {edge!r} has no lane for vClass {vclass!r}")
+        return ok[min(max(k, 0), len(ok) - 1)]
+
+    def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
+        """Successor of ``edge`` usable by vclass with the smallest heading change."""
+        best, best_turn = None, math.inf
+        a = self.lanes[self.edge_lanes[edge][0]].shape
+        h0 = math.atan2(a[-1, 1] - a[-2, 1], a[-1, 0] - a[-2, 0])
+        for nxt in self.edge_next.get(edge, []):
+            if vclass not in self.edge_allowed.get(nxt, ()):
+                continue
+            b = self.lanes[self.edge_lanes[nxt][0]].shape
+            h1 = math.atan2(b[1, 1] - b[0, 1], b[1, 0] - b[0, 0])
+            turn = abs((h1 - h0 + math.pi) % (2 * math.pi) - math.pi)
+            if turn > 2.8:  # a U-turn is no continuation
+                continue
+            if turn < best_turn:
+                best, best_turn = nxt, turn
+        return best
+
+
+def _point_seg_dist(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
+    """Distance from ``p (2,)`` to segments ``seg (S, 4)`` -> ``(S,)``."""
+    a, b = seg[:, :2], seg[:, 2:]
+    ab = b - a
+    L2 = np.einsum("ij,ij->i", ab, ab)
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+    q = a + t[:, None] * ab
+    return np.hypot(p[0] - q[:, 0], p[1] - q[:, 1])
+
+
+def crop_polyline(shape: np.ndarray, s: np.ndarray, s0: float, s1: float) -> np.ndarray:
+    """The part of polyline ``shape (K, 2)`` (arc lengths ``s (K,)``) between s0 and s1."""
+    s0, s1 = max(s0, 0.0), min(s1, float(s[-1]))
+    if s1 <= s0:
+        p = np.array([np.interp(s0, s, shape[:, 0]), np.interp(s0, s, shape[:, 1])])
+        return p[None]
+    inner = (s > s0) & (s < s1)
+    ss = np.concatenate([[s0], s[inner], [s1]])
+    return np.stack([np.interp(ss, s, shape[:, 0]), np.interp(ss, s, shape[:, 1])], axis=1)
+
+
+def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:
+    """Arc length and signed lateral offset (+ left) of point ``p`` on polyline ``shape``."""
+    seg = np.hstack([shape[:-1], shape[1:]])
+    d = _point_seg_dist(p, seg)
+    k = int(np.argmin(d))
+    a, b = shape[k], shape[k + 1]
+    ab = b - a
+    L = float(np.hypot(*ab)) or 1e-9
+    t = float(np.clip(np.dot(p - a, ab) / (L * L), 0.0, 1.0))
+    lat = float((ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / L)
+    return float(s[k] + t * L), lat
+
+
+def point_at(shape: np.ndarray, s: np.ndarray, pos: float, lat: float = 0.0) -> np.ndarray:
+    """World point at arc length ``pos`` with lateral offset ``lat`` (+ left) -> ``(2,)``;
+    also the lane heading there (rad) as a third element."""
+    pos = float(np.clip(pos, 0.0, s[-1]))
+    k = int(np.clip(np.searchsorted(s, pos, side="right") - 1, 0, len(s) - 2))
+    a, b = shape[k], shape[k + 1]
+    L = float(s[k + 1] - s[k]) or 1e-9
+    t = (pos - s[k]) / L
+    h = math.atan2(b[1] - a[1], b[0] - a[0])
+    base = a + t * (b - a)
+    return np.array([base[0] - lat * math.sin(h), base[1] + lat * math.cos(h), h])
+
+
+class RoutePath:
+    """Centreline of a route (a drivable lane per edge plus the internal lanes between).
+
+    ``xy (K, 2)`` m world, ``s (K,)`` arc length. ``project`` tracks the ego's arc
+    length monotonically (a window around the last value) so loops cannot jump.
+    """
+
+    def __init__(self, net: NetworkGeometry, edges: list[str], lane_k: int = 0,
+                 vclass: str = "passenger") -> None:
+        self.net, self.vclass, self.lane_k = net, vclass, lane_k
+        self.edges: list[str] = []
+        self.xy = np.zeros((0, 2))
+        self.s = np.zeros(0)
+        self._last_s = 0.0
+        self.extend(edges)
+
+    def extend(self, edges: list[str]) -> None:
+        """Append ``edges`` (already checked to be connected) to the centreline."""
+        pieces = [self.xy] if len(self.xy) else []
+        prev = self.edges[-1] if self.edges else None
+        for e in edges:
+            if prev is not None:
+                for v in self.net._via.get((prev, e), [])[:1]:
+                    pieces.append(self.net.lanes[self.net.lane_index[v]].shape)
+            pieces.append(self.net.lanes[self.net.drivable_lane(e, self.lane_k, self.vclass)].shape)
+            self.edges.append(e)
+            prev = e
+        xy = np.concatenate(pieces)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 1e-6])
+        xy = xy[keep]
+        if len(xy) == 1:
+            xy = np.vstack([xy, xy + [0.01, 0.0]])
+        self.xy = xy
+        self.s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+
+    @property
+    def length(self) -> float:
+        return float(self.s[-1])
+
+    def project(self, p: np.ndarray, window: float = 60.0) -> tuple[float, float]:
+        """Arc length and lateral offset of ``p``, searched near the last projection."""
+        lo = np.searchsorted(self.s, self._last_s - window) - 1
+        hi = np.searchsorted(self.s, self._last_s + window) + 2
+        lo, hi = max(int(lo), 0), min(int(hi), len(self.s))
+        if hi - lo < 2:
+            lo, hi = 0, len(self.s)
+        s_loc, lat = project(self.xy[lo:hi], self.s[lo:hi], p)
+        self._last_s = s_loc
+        return s_loc, lat
+
+    def point(self, pos: float) -> np.ndarray:
+        """World point ``(2,)`` on the centreline at arc length ``pos`` (clipped)."""
+        return point_at(self.xy, self.s, pos)[:2]
+
+
+def load_network(path: str | os.PathLike) -> NetworkGeometry:
+    """Parse ``path`` once per process (cached by resolved path and mtime)."""
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"network file not found: {p}")
+    key = (str(p.resolve()), p.stat().st_mtime)
+    net = _CACHE.get(key)
+    if net is None:
+        net = NetworkGeometry(p)
+        _CACHE[key] = net
+    return net

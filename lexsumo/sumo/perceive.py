@@ -1,0 +1,245 @@
+"""Perception: SUMO state around the ego -> local-frame :class:`lexsumo.scene.Scene`.
+
+Lanes come from the cached sumolib geometry (:mod:`lexsumo.sumo.network`), never
+from SUMO calls; agents come from two context subscriptions on the ego (vehicles
+and persons within ``radius``), i.e. one batched read per step.
+
+SUMO conventions handled here:
+
+* ``getPosition`` of a vehicle is its FRONT bumper centre; the Scene wants the
+  footprint centre, so vehicles are shifted back by ``length / 2`` along the heading.
+* SUMO angles are navigational degrees (0 = north, clockwise): ``yaw = radians(90 - angle)``.
+* A person moved by ``person.moveToXY`` (scripted jaywalker) reports a speed that
+  depends on its stage (0 while walking a stage, the jump while waiting), so person
+  velocities are finite differences of successive positions when available.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lexsumo.scene import (
+    KIND_PEDESTRIAN,
+    KIND_VEHICLE,
+    LANE_POINTS,
+    MAX_AGENTS,
+    MAX_LANES,
+    EgoState,
+    Scene,
+    make_scene,
+    resample_polyline,
+    vec_world_to_local,
+    world_to_local,
+)
+from lexsumo.sumo.network import NetworkGeometry, RoutePath, crop_polyline, project
+
+PERSON_MASS = 75.0  # kg
+PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person
+MASS_BY_VCLASS = {
+    "passenger": 1500.0, "taxi": 1500.0, "private": 1500.0, "evehicle": 1600.0,
+    "delivery": 3500.0, "truck": 12000.0, "trailer": 20000.0, "bus": 12000.0,
+    "coach": 14000.0, "tram": 40000.0, "rail_urban": 40000.0, "motorcycle": 250.0,
+    "moped": 120.0, "bicycle": 90.0, "emergency": 3000.0, "army": 5000.0,
+}
+DEFAULT_MASS = 1500.0
+REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
+LANE_BACK_FRAC = 0.25  # lane windows start this fraction of the radius behind the ego
+
+
+def yaw_from_angle(angle_deg: float) -> float:
+    """SUMO navigational degrees -> yaw rad CCW from +x, wrapped to (-pi, pi]."""
+    return math.remainder(math.radians(90.0 - angle_deg), 2 * math.pi)
+
+
+def angle_from_yaw(yaw: float) -> float:
+    """yaw rad CCW from +x -> SUMO navigational degrees in [0, 360)."""
+    return (90.0 - math.degrees(yaw)) % 360.0
+
+
+@dataclass
+class Agent:
+    """One perceived agent, world frame: footprint centre m, heading rad, velocity m/s."""
+
+    id: str
+    x: float
+    y: float
+    heading: float
+    vx: float
+    vy: float
+    length: float
+    width: float
+    mass: float
+    kind: int
+    dist: float = 0.0
+
+
+@dataclass
+class Perceived:
+    """A perception result: the Scene plus what the loop records and checks."""
+
+    scene: Scene
+    agents: list[Agent]  # the agents in the Scene (world frame), nearest first
+    n_agents: int  # agents within the radius (may exceed MAX_AGENTS)
+    route_s: float  # m, ego's arc length along the route centreline
+    route_lat: float  # m, ego's lateral offset from it (+ left)
+    lane_ids: list[str] = field(default_factory=list)
+
+
+class Perception:
+    """Builds Scenes for one ego from a running SUMO (libsumo or traci module)."""
+
+    def __init__(
+        self,
+        sumo: Any,
+        net: NetworkGeometry,
+        ego_id: str,
+        route: RoutePath,
+        radius: float = 60.0,
+        vclass: str = "passenger",
+    ) -> None:
+        self.sumo, self.net, self.ego_id, self.route = sumo, net, ego_id, route
+        self.radius, self.vclass = float(radius), vclass
+        self.ok_lanes = net.route_lanes(route.edges)
+        self._lane_cache_xy: np.ndarray | None = None
+        self._lane_cache: list[dict] = []
+        self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
+        tc = sumo.constants
+        self._veh_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH,
+                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS]
+        # persons: no VAR_LENGTH/VAR_WIDTH (libsumo 1.28 files them under the person's
+        # type id in context results); the Scene uses PERSON_SIZE instead
+        self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
+        self._tc = tc
+
+    def subscribe(self) -> None:
+        """Context subscriptions (vehicles, persons) around the ego; call once it exists."""
+        v = self.sumo.vehicle
+        v.subscribeContext(self.ego_id, self._tc.CMD_GET_VEHICLE_VARIABLE, self.radius,
+                           self._veh_vars)
+        v.subscribeContext(self.ego_id, self._tc.CMD_GET_PERSON_VARIABLE, self.radius,
+                           self._per_vars)
+
+    def route_changed(self) -> None:
+        """Recompute the direction flags after the route was extended."""
+        self.ok_lanes = self.net.route_lanes(self.route.edges)
+        self._lane_cache_xy = None
+
+    # ------------------------------------------------------------------ lanes
+    def _lanes_world(self, xy: np.ndarray) -> list[dict]:
+        if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
+            return self._lane_cache
+        idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
+        # route lanes first among equally near ones; cap at MAX_LANES by distance
+        order = sorted(range(len(idx)),
+                       key=lambda k: (round(dist[k], 1), idx[k] not in self.ok_lanes))
+        out = []
+        back, fwd = LANE_BACK_FRAC * self.radius, self.radius
+        for k in order[:MAX_LANES]:
+            lane = self.net.lanes[idx[k]]
+            s_c, _ = project(lane.shape, lane.s, xy)
+            poly = crop_polyline(lane.shape, lane.s, s_c - back, s_c + fwd)
+            out.append({
+                "id": lane.id,
+                "world": resample_polyline(poly, LANE_POINTS),
+                "width": lane.width,
+                "ok": 1.0 if idx[k] in self.ok_lanes else 0.0,
+                "speed": lane.speed,
+            })
+        self._lane_cache_xy, self._lane_cache = xy.copy(), out
+        return out
+
+    # ----------------------------------------------------------------- agents
+    def agents(self, ego: EgoState, t: float) -> tuple[list[Agent], int]:
+        """Agents within the radius (world frame), nearest first, and their count."""
+        res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+        tc = self._tc
+        out: list[Agent] = []
+        seen: dict[str, tuple[float, float, float]] = {}
+        for aid, r in res.items():
+            if aid == self.ego_id or tc.VAR_POSITION not in r:
+                continue
+            px, py = r[tc.VAR_POSITION][:2]
+            yaw = yaw_from_angle(r[tc.VAR_ANGLE])
+            c, s = math.cos(yaw), math.sin(yaw)
+            speed = r[tc.VAR_SPEED]
+            if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
+                length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
+                x, y = px - 0.5 * length * c, py - 0.5 * length * s
+                vx, vy = speed * c, speed * s
+                mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
+                kind = KIND_VEHICLE
+            else:  # a person: position is the body centre
+                x, y = px, py
+                prev = self._prev_person.get(aid)
+                if prev is not None and t - prev[0] > 1e-9:
+                    vx, vy = (x - prev[1]) / (t - prev[0]), (y - prev[2]) / (t - prev[0])
+                else:
+                    vx, vy = speed * c, speed * s
+                seen[aid] = (t, x, y)
+                length = width = PERSON_SIZE
+                mass, kind = PERSON_MASS, KIND_PEDESTRIAN
+            d = math.hypot(x - ego.x, y - ego.y)
+            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d))
+        self._prev_person = seen
+        out.sort(key=lambda a: (a.dist, a.id))
+        return out, len(out)
+
+    # ------------------------------------------------------------------ scene
+    def perceive(self, ego: EgoState, t: float) -> Perceived:
+        """The local-frame Scene for ego state ``ego`` (world frame, centre) at time t."""
+        xy = np.array([ego.x, ego.y])
+        lanes_w = self._lanes_world(xy)
+        lanes = []
+        if lanes_w:
+            world = np.stack([ln["world"] for ln in lanes_w])
+            local = world_to_local(ego, world)
+            lanes = [{"xy": local[i], "width": ln["width"], "ok": ln["ok"],
+                      "speed": ln["speed"]} for i, ln in enumerate(lanes_w)]
+        agents, n = self.agents(ego, t)
+        agents = agents[:MAX_AGENTS]
+        ag = []
+        if agents:
+            axy = world_to_local(ego, np.array([[a.x, a.y] for a in agents]))
+            avel = vec_world_to_local(ego, np.array([[a.vx, a.vy] for a in agents]))
+            for i, a in enumerate(agents):
+                ag.append({"xy": axy[i], "vel": avel[i],
+                           "heading": math.remainder(a.heading - ego.yaw, 2 * math.pi),
+                           "length": a.length, "width": a.width, "mass": a.mass,
+                           "kind": a.kind})
+        s_ego, lat = self.route.project(xy)
+        goal_w = self.route.point(s_ego + self.radius)
+        goal = world_to_local(ego, goal_w)
+        scene = make_scene(lanes, ag, (float(goal[0]), float(goal[1])), ego.v)
+        return Perceived(scene, agents, n, s_ego, lat, [ln["id"] for ln in lanes_w])
+
+
+def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:
+    """True if the ego's rectangle overlaps any agent's (separating-axis test)."""
+    if not agents:
+        return False
+
+    def corners(x, y, h, ln, w):
+        c, s = math.cos(h), math.sin(h)
+        dx = np.array([0.5, 0.5, -0.5, -0.5]) * ln
+        dy = np.array([0.5, -0.5, -0.5, 0.5]) * w
+        return np.stack([x + c * dx - s * dy, y + s * dx + c * dy], axis=1)
+
+    e = corners(ego.x, ego.y, ego.yaw, length, width)
+    for a in agents:
+        if a.dist > 0.5 * math.hypot(length, width) + 0.5 * math.hypot(a.length, a.width):
+            continue
+        b = corners(a.x, a.y, a.heading, a.length, a.width)
+        separated = False
+        for h in (ego.yaw, ego.yaw + math.pi / 2, a.heading, a.heading + math.pi / 2):
+            axis = np.array([math.cos(h), math.sin(h)])
+            pe, pb = e @ axis, b @ axis
+            if pe.max() < pb.min() or pb.max() < pe.min():
+                separated = True
+                break
+        if not separated:
+            return True
+    return False

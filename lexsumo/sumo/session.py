@@ -1,0 +1,151 @@
+"""Starting and stopping SUMO: headless through libsumo, sumo-gui through traci.
+
+libsumo runs ONE simulation per process and has no labels: :class:`SumoSession`
+closes any simulation left open before starting another (tests run several in a
+row) and its ``close`` is idempotent and safe after SUMO died.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+from typing import Any
+
+_OPEN: SumoSession | None = None
+
+
+def sumo_home() -> Path:
+    """SUMO_HOME of the installed eclipse-sumo wheel (never set by hand)."""
+    import sumo
+
+    return Path(sumo.SUMO_HOME)
+
+
+def sumo_binary(name: str = "sumo") -> str:
+    """Path of a SUMO executable (``sumo``, ``sumo-gui``, ``netconvert``)."""
+    cand = sumo_home() / "bin" / name
+    if cand.exists():
+        return str(cand)
+    found = shutil.which(name)
+    if not found:
+        raise ValueError(f"SUMO executable {name!r} not found (is eclipse-sumo installed?)")
+    return found
+
+
+def sumo_errors(path: Path | None) -> str:
+    """First 'Error:' line of a SUMO error log, or ''."""
+    if path is None or not Path(path).exists():
+        return ""
+    for line in Path(path).read_text(errors="replace").splitlines():
+        if "Error" in line:
+            return line.strip()
+    return ""
+
+
+class SumoSession:
+    """One running SUMO.
+
+    ``args``: SUMO command-line options (without the binary). ``gui``: run sumo-gui
+    through traci instead of headless libsumo. ``module`` is then ``libsumo`` or
+    ``traci``: both expose the same ``vehicle``/``person``/``simulation`` API.
+    """
+
+    def __init__(self, args: list[str], gui: bool = False, error_log: Path | None = None) -> None:
+        self.args = list(args)
+        self.gui = gui
+        self.error_log = error_log
+        self.module: Any = None
+        self.closed = True
+
+    def start(self) -> SumoSession:
+        global _OPEN
+        if _OPEN is not None:
+            _OPEN.close()
+        args = list(self.args)
+        if self.error_log is not None:
+            Path(self.error_log).parent.mkdir(parents=True, exist_ok=True)
+            args += ["--error-log", str(self.error_log)]
+        try:
+            if self.gui:
+                import traci
+
+                traci.start([sumo_binary("sumo-gui"), *args, "--start", "--quit-on-end"])
+                self.module = traci
+            else:
+                import libsumo
+
+                if libsumo.isLoaded():
+                    libsumo.close()
+                libsumo.start([sumo_binary("sumo"), *args])
+                self.module = libsumo
+        except Exception as exc:
+            detail = sumo_errors(self.error_log) or str(exc).splitlines()[0]
+            raise ValueError(f"SUMO failed to start: {detail}") from exc
+        self.closed = False
+        _OPEN = self
+        return self
+
+    def error_types(self) -> tuple[type[BaseException], ...]:
+        """Exception classes the SUMO module raises (TraCIException, FatalTraCIError)."""
+        m = self.module
+        if self.gui:
+            return (m.exceptions.TraCIException, m.exceptions.FatalTraCIError)
+        return (m.TraCIException, m.FatalTraCIError)
+
+    def step(self) -> None:
+        self.module.simulationStep()
+
+    @property
+    def time(self) -> float:
+        return float(self.module.simulation.getTime())
+
+    def version(self) -> str:
+        try:
+            return str(self.module.getVersion()[1])
+        except Exception:
+            return "unknown"
+
+    def close(self) -> None:
+        """Close SUMO (idempotent; tolerates a simulation that already died)."""
+        global _OPEN
+        if self.closed:
+            return
+        self.closed = True
+        if _OPEN is self:
+            _OPEN = None
+        try:
+            if self.gui:
+                self.module.close(wait=False)
+            elif self.module.isLoaded():
+                self.module.close()
+        except Exception:  # already closed / connection lost
+            pass
+
+    def __enter__(self) -> SumoSession:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def resolve_option_path(module: Any, option: str) -> Path | None:
+    """A file option of the running SUMO (e.g. ``net-file``) as an existing path."""
+    try:
+        val = module.simulation.getOption(option)
+    except Exception:
+        return None
+    if not val:
+        return None
+    val = val.split(",")[0]
+    cands = [Path(val)]
+    try:
+        cfg = module.simulation.getOption("configuration-file")
+        if cfg:
+            cands.append(Path(cfg).parent / val)
+    except Exception:
+        pass
+    for c in cands:
+        if c.exists():
+            return c
+    return Path(os.path.abspath(val))

@@ -1,0 +1,82 @@
+"""Shared fixtures for the SUMO tests: a stand-in planner (no JAX compile) and tmp nets."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+
+RULES = ("avoid_collision", "drivable_area", "speed_limit", "lane_centering", "progress")
+
+
+@dataclass
+class _StubConfig:
+    dt: float = 0.5
+    horizon: float = 1.5
+    vehicle: object = None
+
+
+@dataclass
+class _StubPlan:
+    u: np.ndarray
+    states: np.ndarray
+    violations: dict = field(default_factory=dict)
+    rank: int = 4
+    iterations: int = 0
+    lam: float = 0.0
+    plan_ms: float = 0.0
+    fallback: bool = False
+    reason: str = ""
+
+
+class StubPlanner:
+    """Lane keeping at a target speed: steers towards the nearest route lane's centre.
+
+    Implements the Planner surface the SUMO layer uses (plan, evaluate_motion,
+    rule_names, config.dt, config.vehicle) so the runtime can be tested without JAX
+    solves; ``evaluate_motion`` reports |lateral offset from the nearest ok lane|
+    as ``lane_centering`` and 0 elsewhere.
+    """
+
+    rule_names = RULES
+
+    def __init__(self, speed: float | None = None, target_lat: float = 0.0) -> None:
+        from lexsumo.dynamics import VehicleParams
+
+        self.config = _StubConfig(vehicle=VehicleParams())
+        self.speed = speed
+        self.target_lat = target_lat
+        self.scenes: list = []
+
+    def _offset(self, scene) -> float:
+        best, off = np.inf, 0.0
+        for i in np.flatnonzero(scene.lane_mask & (scene.lane_ok > 0.5)):
+            xy = scene.lane_xy[i]
+            j = int(np.argmin(np.hypot(xy[:, 0] - 3.0, xy[:, 1])))
+            d = abs(xy[j, 1])
+            if d < best:
+                best, off = d, xy[j, 1]
+        return float(off) if np.isfinite(best) else 0.0
+
+    def plan(self, scene) -> _StubPlan:
+        self.scenes.append(scene)
+        v = float(scene.ego_v)
+        target = v if self.speed is None else self.speed
+        a = float(np.clip((target - v) / 1.0, -6.0, 3.0))
+        d = float(np.clip(0.15 * (self._offset(scene) + self.target_lat), -0.5, 0.5))
+        u = np.tile([a, d], (3, 1))
+        return _StubPlan(u=u, states=np.zeros((4, 4)))
+
+    def evaluate_motion(self, scene, states, dt) -> dict:
+        out = dict.fromkeys(RULES, 0.0)
+        out["lane_centering"] = abs(self._offset(scene))
+        return out
+
+    def rank(self, v) -> int:
+        return 4
+
+
+@pytest.fixture
+def stub_planner() -> StubPlanner:
+    return StubPlanner()
