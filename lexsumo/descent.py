@@ -71,6 +71,8 @@ class DescentConfig:
     xtol: float = 1e-9
     step0: float = 1.0  # initial trial step length, units of x
     step_max: float = 1e3
+    step_min: float = 1e-12
+    step_rule: str = "bb"  # "bb" (Barzilai-Borwein trial length) | "grow"
     grow: float = 2.0
     beta: float = 0.5
     c1: float = 1e-4
@@ -141,16 +143,17 @@ def descend(
         s, xn, ok, _ = lax.while_loop(cond, body, (s_init, x, jnp.array(False), 0))
         return jnp.where(ok, xn, x), s, ok
 
-    def sigma_of(x: Any, g: Any, lv: Any, lam: Any) -> Any:
+    def scaled(x: Any, g: Any, lv: Any, lam: Any) -> tuple[Any, Any, Any]:
+        """(σ, scaled gradient ĝ = λ^j g, active level j)."""
+        if cfg.objective != "candidate":
+            j, gs = jnp.asarray(0), g
+        else:
+            bad = lv > RANK_TOL
+            j = jnp.where(jnp.any(bad), jnp.argmax(bad), n_lv - 1)
+            gs = g * jnp.exp(j * jnp.log(lam))
         at_lo = (x <= lo) & (g > 0)
         at_hi = (x >= hi) & (g < 0)
-        pg = jnp.where(at_lo | at_hi, 0.0, g)
-        nrm = jnp.linalg.norm(pg)
-        if cfg.objective != "candidate":
-            return nrm
-        bad = lv > RANK_TOL
-        j = jnp.where(jnp.any(bad), jnp.argmax(bad), n_lv - 1)
-        return nrm * jnp.exp(j * jnp.log(lam))
+        return jnp.linalg.norm(jnp.where(at_lo | at_hi, 0.0, gs)), gs, j
 
     def rank_of(lv: Any) -> Any:
         bad = lv > RANK_TOL
@@ -163,6 +166,9 @@ def descend(
             "hist_f": jnp.full(cfg.max_iter, jnp.nan),
             "hist_rank": jnp.full(cfg.max_iter, -1, dtype=jnp.int32),
         }
+    bb0 = {}
+    if cfg.step_rule == "bb":
+        bb0 = {"x_prev": x0 * 0.0, "g_prev": x0 * 0.0, "j_prev": jnp.asarray(-1)}
     state0 = {
         "x": jnp.clip(x0, lo, hi),
         "lam": jnp.asarray(cfg.lam0, dtype=jnp.float64),
@@ -173,14 +179,21 @@ def descend(
         "conv": jnp.asarray(False),
         "sigma": jnp.asarray(jnp.inf),
         **hist0,
+        **bb0,
     }
 
     def body(st: dict) -> dict:
         x, lam = st["x"], st["lam"]
         w = weights_of(lam)
         (f, (t0, lv)), g = vg(x, w)
-        sigma = sigma_of(x, g, lv, lam)
+        sigma, gs, j = scaled(x, g, lv, lam)
         s_init = jnp.minimum(st["step"] * cfg.grow, cfg.step_max)
+        if cfg.step_rule == "bb":  # Barzilai-Borwein length on the active level's gradient
+            dx, dg = x - st["x_prev"], gs - st["g_prev"]
+            sy = jnp.dot(dx, dg)
+            ok = (st["j_prev"] == j) & (sy > 0) & (st["it"] > 0)
+            bb = jnp.dot(dx, dx) / jnp.where(ok, sy, 1.0) * jnp.linalg.norm(gs)
+            s_init = jnp.where(ok, jnp.clip(bb, cfg.step_min, cfg.step_max), s_init)
         xn, s, _ = line_search(x, g, t0, w, s_init)
         moved = jnp.linalg.norm(xn - x)
         it = st["it"] + 1
@@ -206,6 +219,8 @@ def descend(
             done=conv | (it >= cfg.max_iter),
             sigma=sigma,
         )
+        if cfg.step_rule == "bb":
+            new.update(x_prev=x, g_prev=gs, j_prev=j)
         if cfg.history:
             i = st["it"]
             new["hist_lam"] = st["hist_lam"].at[i].set(lam)

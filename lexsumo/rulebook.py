@@ -111,6 +111,10 @@ class Rulebook:
         rules: list[Rule] = []
         idx: list[tuple[int, ...]] = []
         for k, level in enumerate(levels):
+            if not isinstance(level, Rule | Sequence):
+                raise ValueError(
+                    f"Rulebook: level {k} is {type(level).__name__}, expected Rule or tuple of Rule"
+                )
             members = (level,) if isinstance(level, Rule) else tuple(level)
             if not members:
                 raise ValueError(f"Rulebook: level {k} is empty; expected at least one Rule")

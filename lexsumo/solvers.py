@@ -41,8 +41,8 @@ METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
 
 __all__ = ["METHODS", "SolveResult", "Solver", "make_solver", "solve", "select_best"]
 
-_GRAD = ("max_iter", "min_iter", "gtol", "xtol", "step0", "step_max", "grow", "beta", "c1",
-         "max_ls", "start_scale", "tol", "history")
+_GRAD = ("max_iter", "min_iter", "gtol", "xtol", "step0", "step_max", "step_min", "step_rule",
+         "grow", "beta", "c1", "max_ls", "start_scale", "tol", "history")
 _LAM = ("lam0", "rho", "lam_max")
 OPTIONS = {
     "time-scale": _GRAD + _LAM + ("schedule", "k", "k_max"),
@@ -52,7 +52,7 @@ OPTIONS = {
     "preemptive": ("tol_abs", "tol_rel", "maxiter", "start_scale", "tol", "history"),
 }
 DEFAULTS = {
-    "time-scale": {"rho": 1.2, "max_iter": 200, "schedule": "geometric"},
+    "time-scale": {"rho": 1.5, "max_iter": 150, "max_ls": 8, "schedule": "geometric"},
     "central-path": {"rho": 4.0, "max_iter": 2000, "inner_max": 50},
     "weighted-sum": {"max_iter": 300},
     "dws": {"max_iter": 300},
@@ -99,7 +99,7 @@ def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
             f"method {method!r}: unknown option(s) {bad}; valid: {', '.join(OPTIONS[method])}"
         )
     opts = {**DEFAULTS.get(method, {}), **options}
-    pos = {"lam0": 0, "lam_max": 0, "gtol": 0, "xtol": 0, "step0": 0, "step_max": 0,
+    pos = {"lam0": 0, "lam_max": 0, "gtol": 0, "xtol": 0, "step0": 0, "step_max": 0, "step_min": 0,
            "c1": 0, "tol": -1e-300, "start_scale": -1e-300, "tol_abs": -1e-300,
            "tol_rel": -1e-300, "c": 0, "margin": -np.inf}
     for key, low in pos.items():
@@ -123,6 +123,8 @@ def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
         raise ValueError(
             f"option schedule: expected 'geometric' or 'adaptive', got {opts['schedule']!r}"
         )
+    if opts.get("step_rule", "bb") not in ("bb", "grow"):
+        raise ValueError(f"option step_rule: expected 'bb' or 'grow', got {opts['step_rule']!r}")
     if "lam0" in opts and opts.get("lam_max", 1e8) < opts["lam0"]:
         raise ValueError(f"option lam_max: expected >= lam0 = {opts['lam0']}")
     return opts

@@ -125,9 +125,15 @@ def rollout(u: Any, d: PlanData) -> Any:
     return jnp.stack([jnp.stack(xs), jnp.stack(ys), jnp.stack(yaws), jnp.stack(vs)], axis=1)
 
 
+_TAU = jnp.linspace(0.25, 1.0, 4)  # sub-samples per step: the car cannot hop over the disc
+
+
 def _obstacle(st: Any, d: PlanData) -> Any:
-    dist = jnp.sqrt(jnp.sum((st[1:, :2] - d.obs) ** 2, axis=1) + 1e-12)
-    return jnp.sum(st[1:, 3] ** 2 * jnp.maximum(0.0, d.obs_r - dist) ** 2)
+    """Σ v² · max(0, r - distance)² over 4 interpolated points per step (m²·m²/s²)."""
+    a, b = st[:-1, None, :], st[1:, None, :]
+    p = a + _TAU[None, :, None] * (b - a)  # (T, 4, 4)
+    dist = jnp.sqrt(jnp.sum((p[..., :2] - d.obs) ** 2, axis=-1) + 1e-12)
+    return jnp.sum(p[..., 3] ** 2 * jnp.maximum(0.0, d.obs_r - dist) ** 2)
 
 
 def _band(st: Any, d: PlanData) -> Any:
