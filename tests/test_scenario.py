@@ -95,18 +95,22 @@ def test_arterial_route_crosses_the_signalised_intersection(nets):
 
 
 def _jaywalker_geometry(sc: Scenario, net) -> tuple[float, float]:
-    """(front-bumper gap to the jaywalker at its trigger, stopping distance at A_MIN)."""
+    """(front-bumper gap to the jaywalker when it appears, stopping distance at A_MIN)."""
     (j,) = sc.jaywalkers
-    assert j.trigger_distance is not None and j.after == "freeze"
+    assert j.after == "freeze"
     assert j.start.lane == j.target.lane == f"{sc.ego.route[0]}_{sc.ego.depart_lane}"
     assert j.target.lat == 0.0 and j.start.pos == j.target.pos  # freezes on the lane centre
     lane = net.getLane(j.start.lane)
     assert abs(j.start.lat) < lane.getWidth() / 2  # already stepping into the lane
-    front_gap = math.sqrt(j.trigger_distance**2 - j.start.lat**2) - sc.ego.length / 2
     stop = sc.ego.depart_speed**2 / (2 * A_MIN)
-    # the ego is at cruise before the trigger fires
     centre_at_depart = sc.ego.depart_pos - sc.ego.length / 2
-    assert j.start.pos - centre_at_depart > j.trigger_distance + 10.0
+    if j.trigger_distance is not None:
+        front_gap = math.sqrt(j.trigger_distance**2 - j.start.lat**2) - sc.ego.length / 2
+        # the ego is at cruise before the trigger fires
+        assert j.start.pos - centre_at_depart > j.trigger_distance + 10.0
+    else:
+        assert j.trigger_time == pytest.approx(sc.ego.depart)  # visible from the start
+        front_gap = j.start.pos - sc.ego.depart_pos
     return front_gap, stop
 
 
