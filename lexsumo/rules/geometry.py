@@ -1,0 +1,107 @@
+"""Traceable geometry for the driving rules: footprints, discs, distances to lane polylines.
+
+All functions are pure ``jax.numpy``; shapes in the docstrings (K time samples,
+L lanes of P points, A agents, n discs). Units m, rad.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax.numpy as jnp
+
+BIG = 1e3  # m, distance used for padded (invalid) lanes
+
+
+def safe_norm(v: Any, axis: int = -1, eps: float = 1e-12) -> Any:
+    """Euclidean norm with a finite gradient at 0 (``sqrt(|v|² + eps)``)."""
+    return jnp.sqrt(jnp.sum(v * v, axis=axis) + eps)
+
+
+def disc_layout(length: Any, width: Any, n: int) -> tuple[Any, Any]:
+    """Cover a ``length × width`` rectangle with ``n`` equal discs along its length.
+
+    Returns (offsets ``(..., n)`` m along the heading from the centre, radius ``(...)`` m).
+    """
+    length = jnp.asarray(length)
+    width = jnp.asarray(width)
+    i = jnp.arange(n, dtype=jnp.float64)
+    seg = length[..., None] / n
+    offsets = -0.5 * length[..., None] + (i + 0.5) * seg
+    radius = jnp.sqrt((0.5 * length / n) ** 2 + (0.5 * width) ** 2)
+    return offsets, radius
+
+
+def disc_centres(xy: Any, heading: Any, offsets: Any) -> Any:
+    """Disc centres ``(..., n, 2)`` from centres ``xy (..., 2)``, heading ``(...)``, offsets."""
+    d = jnp.stack([jnp.cos(heading), jnp.sin(heading)], axis=-1)  # (..., 2)
+    return xy[..., None, :] + offsets[..., :, None] * d[..., None, :]
+
+
+def corners(states: Any, length: float, width: float) -> Any:
+    """Footprint corners ``(K, 4, 2)`` of the ego rectangle at ``states (K, 4)``."""
+    c, s = jnp.cos(states[:, 2]), jnp.sin(states[:, 2])
+    fwd = jnp.stack([c, s], axis=-1)[:, None, :]
+    left = jnp.stack([-s, c], axis=-1)[:, None, :]
+    sx = jnp.array([0.5, 0.5, -0.5, -0.5])[None, :, None] * length
+    sy = jnp.array([0.5, -0.5, -0.5, 0.5])[None, :, None] * width
+    return states[:, None, :2] + sx * fwd + sy * left
+
+
+def polyline_distance(p: Any, lane_xy: Any, lane_mask: Any) -> Any:
+    """Unsigned distance from points ``p (..., 2)`` to each lane polyline -> ``(..., L)``.
+
+    ``lane_xy (L, P, 2)``, ``lane_mask (L,)`` bool; invalid lanes get ``BIG``. Beyond a
+    polyline's ends the distance is to the end point, so off-the-end counts as away.
+    """
+    a = lane_xy[:, :-1, :]  # (L, P-1, 2)
+    d = lane_xy[:, 1:, :] - a
+    dd = jnp.sum(d * d, axis=-1) + 1e-12  # (L, P-1)
+    q = p[..., None, None, :] - a  # (..., L, P-1, 2)
+    t = jnp.clip(jnp.sum(q * d, axis=-1) / dd, 0.0, 1.0)
+    dist = safe_norm(q - t[..., None] * d)  # (..., L, P-1)
+    dmin = jnp.min(dist, axis=-1)
+    return jnp.where(lane_mask, dmin, BIG)
+
+
+def lane_frame(p: Any, lane_xy: Any, lane_mask: Any) -> tuple[Any, Any, Any, Any]:
+    """Points ``p (K, 2)`` in each lane's frame at the nearest polyline segment.
+
+    Returns ``dist (K, L)`` unsigned distance to the centre line (``BIG`` for invalid
+    lanes), ``lat (K, L)`` signed lateral offset (left of the travel direction
+    positive), ``theta (K, L)`` the segment's direction in rad and ``over (K, L)`` the
+    distance travelled beyond the polyline's first/last point (0 within it).
+    """
+    a = lane_xy[:, :-1, :]  # (L, S, 2)
+    d = lane_xy[:, 1:, :] - a
+    dd = jnp.sum(d * d, axis=-1) + 1e-12  # (L, S)
+    q = p[:, None, None, :] - a[None]  # (K, L, S, 2)
+    t_raw = jnp.sum(q * d, axis=-1) / dd
+    t = jnp.clip(t_raw, 0.0, 1.0)
+    dist = safe_norm(q - t[..., None] * d)  # (K, L, S)
+    idx = jnp.argmin(dist, axis=-1)  # (K, L)
+    n_seg = a.shape[1]
+
+    def pick(arr: Any) -> Any:  # (K, L, S) -> (K, L)
+        return jnp.take_along_axis(arr, idx[..., None], axis=-1)[..., 0]
+
+    qx, qy = pick(q[..., 0]), pick(q[..., 1])
+    dx = pick(jnp.broadcast_to(d[None, ..., 0], t.shape))
+    dy = pick(jnp.broadcast_to(d[None, ..., 1], t.shape))
+    seg_len = jnp.sqrt(dx * dx + dy * dy + 1e-12)
+    lat = (dx * qy - dy * qx) / seg_len
+    tr = pick(t_raw)
+    over = jnp.where((idx == 0) & (tr < 0.0), -tr * seg_len, 0.0)
+    over = over + jnp.where((idx == n_seg - 1) & (tr > 1.0), (tr - 1.0) * seg_len, 0.0)
+    dmin = jnp.where(lane_mask, jnp.min(dist, axis=-1), BIG)
+    return dmin, lat, jnp.arctan2(dy, dx), over
+
+
+def agent_positions(scene: Any, times: Any) -> Any:
+    """Constant-velocity agent centres ``(K, A, 2)`` at ``times (K,)`` s."""
+    return scene.agent_xy[None, :, :] + times[:, None, None] * scene.agent_vel[None, :, :]
+
+
+def ego_velocity(states: Any) -> Any:
+    """Ego velocity vectors ``(K, 2)`` m/s (along the heading)."""
+    return states[:, 3:4] * jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], axis=-1)
