@@ -9,7 +9,7 @@ from one JAX-jitted function ``x -> (L(x) (N,), dL/dx (N, n))``. A level already
 another (this is the slow reference, not a jitted solve).
 
 Defaults: ``tol_abs = 1e-8`` (below ``RANK_TOL`` so a satisfied level stays
-satisfied), ``tol_rel = 1e-3``, ``maxiter = 100`` SLSQP iterations per level.
+satisfied), ``tol_rel = 1e-4``, ``maxiter = 100`` SLSQP iterations per level.
 ``f`` is the normalised candidate at λ = 1e8 (only used to break ties between starts);
 ``lam`` is NaN and there is no history.
 """
@@ -36,7 +36,7 @@ class PreemptiveEngine:
         self.rb = rb
         self.tol = tol
         self.tol_abs = float(opts.get("tol_abs", 1e-8))
-        self.tol_rel = float(opts.get("tol_rel", 1e-3))
+        self.tol_rel = float(opts.get("tol_rel", 1e-4))
         self.maxiter = int(opts.get("maxiter", 100))
         lm = jnp.asarray(rb.level_matrix)
 

@@ -52,7 +52,7 @@ OPTIONS = {
     "preemptive": ("tol_abs", "tol_rel", "maxiter", "start_scale", "tol", "history"),
 }
 DEFAULTS = {
-    "time-scale": {"rho": 1.5, "max_iter": 150, "max_ls": 8, "schedule": "geometric"},
+    "time-scale": {"rho": 1.5, "max_iter": 100, "max_ls": 8, "schedule": "geometric"},
     "central-path": {"rho": 4.0, "max_iter": 2000, "inner_max": 50},
     "weighted-sum": {"max_iter": 300},
     "dws": {"max_iter": 300},
