@@ -458,6 +458,8 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
         if bar is not None:
             bar.close()
         wall = time.perf_counter() - wall0
+        if ctrl is not None:
+            ctrl.close(flush=False)  # session.close() takes the flushing step
         session.close()
         if user_error is None:
             _write_parquet(out / "steps.parquet", rows, rule_names)

@@ -49,22 +49,38 @@ class StubPlanner:
         self.target_lat = target_lat
         self.scenes: list = []
 
-    def _offset(self, scene) -> float:
-        best, off = np.inf, 0.0
+    def _lane(self, scene) -> tuple[float, float]:
+        """(lateral offset m, heading rad) of the nearest route lane's centre, local frame."""
+        best, off, head = np.inf, 0.0, 0.0
         for i in np.flatnonzero(scene.lane_mask & (scene.lane_ok > 0.5)):
             xy = scene.lane_xy[i]
-            j = int(np.argmin(np.hypot(xy[:, 0] - 3.0, xy[:, 1])))
-            d = abs(xy[j, 1])
-            if d < best:
-                best, off = d, xy[j, 1]
-        return float(off) if np.isfinite(best) else 0.0
+            d = np.hypot(xy[:, 0], xy[:, 1])
+            j = int(np.argmin(d))
+            j0, j1 = max(j - 1, 0), min(j + 1, len(xy) - 1)
+            seg = xy[j1] - xy[j0]
+            if j1 == j0 or np.hypot(*seg) < 1e-6:
+                continue
+            h = float(np.arctan2(seg[1], seg[0]))
+            # signed offset of the ego (origin) from the lane line, + = lane is to the left
+            lat = float((seg[0] * (0 - xy[j0, 1]) - seg[1] * (0 - xy[j0, 0])) / np.hypot(*seg))
+            if abs(lat) < best:
+                best, off, head = abs(lat), -lat, h
+        return (off, head) if np.isfinite(best) else (0.0, 0.0)
+
+    def _offset(self, scene) -> float:
+        return self._lane(scene)[0]
 
     def plan(self, scene) -> _StubPlan:
         self.scenes.append(scene)
         v = float(scene.ego_v)
         target = v if self.speed is None else self.speed
+        ahead = scene.agent_mask & (scene.agent_xy[:, 0] > 0) & (np.abs(scene.agent_xy[:, 1]) < 2.0)
+        if ahead.any():  # simple car following: stop 3 m behind anything in the lane
+            gap = np.min(scene.agent_xy[ahead, 0] - 0.5 * scene.agent_length[ahead]) - 2.25
+            target = min(target, float(np.sqrt(2 * 3.0 * max(gap - 3.0, 0.0))))
         a = float(np.clip((target - v) / 1.0, -6.0, 3.0))
-        d = float(np.clip(0.15 * (self._offset(scene) + self.target_lat), -0.5, 0.5))
+        off, head = self._lane(scene)
+        d = float(np.clip(0.08 * (off + self.target_lat) + 1.0 * head, -0.5, 0.5))
         u = np.tile([a, d], (3, 1))
         return _StubPlan(u=u, states=np.zeros((4, 4)))
 

@@ -44,6 +44,9 @@ from lexsumo.sumo.perceive import Perception, angle_from_yaw, footprints_overlap
 KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exact pose / off-road
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
 EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
+COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
+STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line
+STOP_WALL_WIDTH = 3.0  # m
 
 
 class EgoFault(RuntimeError):
@@ -116,6 +119,7 @@ class EgoController:
             ``EXTEND_AHEAD`` m of route remain (for demand vehicles with short routes).
         jaywalkers: ``JaywalkerSpec``s (scenario schema) scripted by this controller.
         replan_every: plan every k SUMO steps, executing the stored plan in between.
+        respect_signals: a red light ahead becomes a standing obstacle at its stop line.
     """
 
     def __init__(
@@ -134,6 +138,7 @@ class EgoController:
         jaywalkers: Any = (),
         replan_every: int = 1,
         vclass: str = "passenger",
+        respect_signals: bool = True,
     ) -> None:
         if sumo_module is None:
             import libsumo as sumo_module
@@ -153,6 +158,7 @@ class EgoController:
         self.extend_route = extend_route
         self.replan_every = int(replan_every)
         self.vclass = vclass
+        self.respect_signals = respect_signals
         if network is None:
             from lexsumo.sumo.session import resolve_option_path
 
@@ -176,6 +182,7 @@ class EgoController:
         self._n = 0
         self._prev: Any = None  # sumo method: (t, state, perceived, collision)
         self._present = False
+        self._pending_move = False
 
     # ---------------------------------------------------------------- takeover
     def _ego_present(self) -> bool:
@@ -254,6 +261,7 @@ class EgoController:
         """Advance the controller by one SUMO step; returns the step record or None."""
         if self.finished:
             return None
+        self._pending_move = False  # the step just taken applied it
         sim = self.sumo.simulation
         t = float(sim.getTime())
         if not self.active:
@@ -264,15 +272,25 @@ class EgoController:
                 self._update_jaywalkers(t, None)
                 return None
         self._check_faults()
-        if self.observe:
-            return self._observe_step(t)
-        return self._control_step(t)
+        try:
+            return self._observe_step(t) if self.observe else self._control_step(t)
+        except EgoFault:
+            raise
+        except Exception as exc:
+            if self.ego_id not in self.sumo.vehicle.getIDList():
+                raise EgoFault("ego_removed", f"ego {self.ego_id!r} left the simulation "
+                               f"({exc})") from exc
+            raise
 
     def _check_faults(self) -> None:
         sim = self.sumo.simulation
         if self.ego_id in sim.getStartingTeleportIDList():
             raise EgoFault("teleported", f"ego {self.ego_id!r} was teleported by SUMO")
-        if not self.sumo.vehicle.getSubscriptionResults(self.ego_id):
+        try:
+            present = bool(self.sumo.vehicle.getSubscriptionResults(self.ego_id))
+        except Exception:  # noqa: BLE001 - libsumo raises for an unknown (removed) id
+            present = False
+        if not present:
             if self.observe and self.ego_id in sim.getArrivedIDList():
                 return
             raise EgoFault("ego_removed", f"ego {self.ego_id!r} left the simulation")
@@ -292,7 +310,7 @@ class EgoController:
         st = self.state
         sumo_coll = self._sumo_collision()
         t0 = time.perf_counter()
-        per = self.perception.perceive(st, t)
+        per = self.perception.perceive(st, t, self._stop_lines(st))
         own_coll = footprints_overlap(st, self.length, self.width, per.agents)
         t1 = time.perf_counter()
         k = self._n % self.replan_every
@@ -344,18 +362,49 @@ class EgoController:
         row["_eval_ms"] = (t4 - t3) * 1e3
         return row
 
+    def _stop_lines(self, st: EgoState) -> list[dict]:
+        """A virtual wall at the next traffic light's stop line while it shows red (or
+        yellow when stopping comfortably is still possible): the Scene has no signals,
+        so the planner sees the stop line as a standing obstacle across the lane."""
+        if not self.respect_signals:
+            return []
+        try:
+            tls = self.sumo.vehicle.getNextTLS(self.ego_id)
+        except Exception:  # noqa: BLE001 - off-road: no link ahead
+            return []
+        out = []
+        for _tid, _link, dist, state in tls[:1]:
+            if dist > self.radius or dist < 0:
+                continue
+            s = state.lower() if isinstance(state, str) else ""
+            red = s in ("r", "u")
+            yellow = s == "y" and dist > st.v * st.v / (2 * COMFORT_DECEL)
+            if not (red or yellow):
+                continue
+            assert self.route is not None
+            s_stop = self.route._last_s + 0.5 * self.length + dist + 0.5 * STOP_WALL_LENGTH
+            p0, p1 = self.route.point(s_stop - 0.5), self.route.point(s_stop + 0.5)
+            out.append({"xy": self.route.point(s_stop),
+                        "heading": math.atan2(p1[1] - p0[1], p1[0] - p0[0]),
+                        "length": STOP_WALL_LENGTH, "width": STOP_WALL_WIDTH})
+        return out
+
     def _actuate(self, st: EgoState, accel: float) -> None:
         """Command the pose ``st`` (centre) for the next step: front bumper + SUMO angle."""
         v = self.sumo.vehicle
         fx = st.x + 0.5 * self.length * math.cos(st.yaw)
         fy = st.y + 0.5 * self.length * math.sin(st.yaw)
         v.moveToXY(self.ego_id, "", -1, fx, fy, angle_from_yaw(st.yaw), KEEP_ROUTE)
+        self._pending_move = True
         v.setSpeed(self.ego_id, st.v)
         v.setPreviousSpeed(self.ego_id, st.v, accel)  # followers see lexsumo's speed
 
     def _observe_step(self, t: float) -> dict | None:
         assert self.perception is not None and self.route is not None
-        gone = not self.sumo.vehicle.getSubscriptionResults(self.ego_id)
+        try:
+            gone = not self.sumo.vehicle.getSubscriptionResults(self.ego_id)
+        except Exception:  # noqa: BLE001 - arrived: unknown id
+            gone = True
         row = None
         if gone:
             st = None
@@ -405,11 +454,20 @@ class EgoController:
         sb = float(np.clip(yaw_rate * p.l_r / v, -0.99, 0.99))
         return math.atan(math.tan(math.asin(sb)) * (p.l_f + p.l_r) / p.l_r)
 
-    def close(self) -> None:
-        """Release subscriptions (SUMO itself is closed by whoever started it)."""
-        try:
-            if self.active:
-                self.sumo.vehicle.unsubscribeContext(
-                    self.ego_id, self.sumo.constants.CMD_GET_VEHICLE_VARIABLE, self.radius)
-        except Exception:
-            pass
+    def close(self, flush: bool = True) -> None:
+        """Drop this controller's subscriptions and, with ``flush``, run one more SUMO step
+        if a commanded pose is still pending. Call it before closing libsumo: libsumo
+        1.28 keeps a pending ``moveToXY`` across ``close`` and the next simulation in the
+        process then crashes (segfault) once another vehicle exists."""
+        tc, v = self.sumo.constants, self.sumo.vehicle
+        if self.active:
+            for domain in (tc.CMD_GET_VEHICLE_VARIABLE, tc.CMD_GET_PERSON_VARIABLE):
+                with contextlib.suppress(Exception):
+                    v.unsubscribeContext(self.ego_id, domain, self.radius)
+            with contextlib.suppress(Exception):
+                v.unsubscribe(self.ego_id)
+        if flush and self._pending_move:
+            with contextlib.suppress(Exception):
+                self.sumo.simulationStep()
+        self._pending_move = False
+        self.finished = True

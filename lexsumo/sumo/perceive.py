@@ -189,8 +189,13 @@ class Perception:
         return out, len(out)
 
     # ------------------------------------------------------------------ scene
-    def perceive(self, ego: EgoState, t: float) -> Perceived:
-        """The local-frame Scene for ego state ``ego`` (world frame, centre) at time t."""
+    def perceive(self, ego: EgoState, t: float, extra: list[dict] | None = None) -> Perceived:
+        """The local-frame Scene for ego state ``ego`` (world frame, centre) at time t.
+
+        ``extra``: virtual agents in the world frame (e.g. a red light's stop line, see
+        ``EgoController``), dicts with ``xy (2,)``, ``heading``, ``length``, ``width``;
+        they come first in the Scene but are not counted in ``n_agents``.
+        """
         xy = np.array([ego.x, ego.y])
         lanes_w = self._lanes_world(xy)
         lanes = []
@@ -200,8 +205,15 @@ class Perception:
             lanes = [{"xy": local[i], "width": ln["width"], "ok": ln["ok"],
                       "speed": ln["speed"]} for i, ln in enumerate(lanes_w)]
         agents, n = self.agents(ego, t)
-        agents = agents[:MAX_AGENTS]
+        extra = extra or []
+        agents = agents[: MAX_AGENTS - len(extra)]
         ag = []
+        for e in extra:
+            ag.append({"xy": world_to_local(ego, np.asarray(e["xy"], float)),
+                       "vel": np.zeros(2),
+                       "heading": math.remainder(e["heading"] - ego.yaw, 2 * math.pi),
+                       "length": e["length"], "width": e["width"],
+                       "mass": e.get("mass", DEFAULT_MASS), "kind": KIND_VEHICLE})
         if agents:
             axy = world_to_local(ego, np.array([[a.x, a.y] for a in agents]))
             avel = vec_world_to_local(ego, np.array([[a.vx, a.vy] for a in agents]))

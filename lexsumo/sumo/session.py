@@ -107,7 +107,10 @@ class SumoSession:
             return "unknown"
 
     def close(self) -> None:
-        """Close SUMO (idempotent; tolerates a simulation that already died)."""
+        """Close SUMO (idempotent; tolerates a simulation that already died).
+
+        libsumo: one more step first, so that no ``moveToXY`` is left pending (libsumo
+        1.28 keeps it across close/start and the next simulation segfaults)."""
         global _OPEN
         if self.closed:
             return
@@ -118,7 +121,10 @@ class SumoSession:
             if self.gui:
                 self.module.close(wait=False)
             elif self.module.isLoaded():
-                self.module.close()
+                try:
+                    self.module.simulationStep()
+                finally:
+                    self.module.close()
         except Exception:  # already closed / connection lost
             pass
 
