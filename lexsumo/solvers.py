@@ -42,7 +42,7 @@ METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
 __all__ = ["METHODS", "SolveResult", "Solver", "make_solver", "solve", "select_best"]
 
 _GRAD = ("max_iter", "min_iter", "gtol", "xtol", "step0", "step_max", "step_min", "step_rule",
-         "grow", "beta", "c1", "max_ls", "start_scale", "tol", "history")
+         "grow", "beta", "c1", "max_ls", "start_scale", "tol", "history", "scale")
 _LAM = ("lam0", "rho", "lam_max")
 OPTIONS = {
     "time-scale": _GRAD + _LAM + ("schedule", "k", "k_max"),
@@ -123,6 +123,8 @@ def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
         raise ValueError(
             f"option schedule: expected 'geometric' or 'adaptive', got {opts['schedule']!r}"
         )
+    if opts.get("scale", "box") not in ("box", "none"):
+        raise ValueError(f"option scale: expected 'box' or 'none', got {opts['scale']!r}")
     if opts.get("step_rule", "bb") not in ("bb", "grow"):
         raise ValueError(f"option step_rule: expected 'bb' or 'grow', got {opts['step_rule']!r}")
     if "lam0" in opts and opts.get("lam_max", 1e8) < opts["lam0"]:
@@ -221,6 +223,7 @@ class Solver:
         self.rb, self.method, self.n_dim, self.starts = rb, method, int(n_dim), int(starts)
         self.tol = float(self.opts.get("tol", RANK_TOL))
         self.start_scale = float(self.opts.get("start_scale", 1.0))
+        self.box_scale = self.opts.get("scale", "box") == "box"
         self.n_traces = 0
         if method == "preemptive":
             from lexsumo.preemptive import PreemptiveEngine
@@ -236,11 +239,20 @@ class Solver:
         rb, cfg = self.rb, self.cfg
         lm = jnp.asarray(rb.level_matrix)
 
-        def level_fn(x: Any) -> Any:
-            return rb.eval_jax(x, data) @ lm
+        # descend in box-scaled coordinates z = (x - off) / scl (z in [0, 1] where the
+        # box is finite, z = x elsewhere): a diagonal preconditioner that makes the
+        # steepest-descent direction independent of each variable's units
+        fin = jnp.isfinite(lo) & jnp.isfinite(hi) & (hi > lo) & self.box_scale
+        off = jnp.where(fin, lo, 0.0)
+        scl = jnp.where(fin, hi - lo, 1.0)
+
+        def level_fn(z: Any) -> Any:
+            return rb.eval_jax(off + scl * z, data) @ lm
 
         xs = _start_points(x0, lo, hi, seed, self.starts, self.start_scale)
-        out = jax.vmap(lambda s: descend(cfg, level_fn, s, lo, hi))(xs)
+        zlo, zhi = (lo - off) / scl, (hi - off) / scl
+        out = jax.vmap(lambda s: descend(cfg, level_fn, (s - off) / scl, zlo, zhi))(xs)
+        out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
         viol = jax.vmap(lambda x: rb.eval_jax(x, data))(out["x"])
         out["violations"] = viol
         out["best"] = select_best(out["lv"], out["f"], self.tol)

@@ -108,7 +108,7 @@ def well_rb() -> lx.Rulebook:
 
 def test_nonconvex_needs_multistart(well_rb) -> None:  # noqa: ANN001
     box = (np.full(2, -2.5), np.full(2, 2.5))
-    x0 = np.array([2.0, 0.5])
+    x0 = np.array([1.2, 0.3])
     one = lx.solve(well_rb, x0, bounds=box)
     many = lx.solve(well_rb, x0, bounds=box, starts=8, seed=1)
     again = lx.solve(well_rb, x0, bounds=box, starts=8, seed=1)

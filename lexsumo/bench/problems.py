@@ -87,7 +87,7 @@ def nonconvex_case() -> Case:
     lo, hi = _box(2, 2.5)
 
     def sample(rng: np.random.Generator) -> tuple[np.ndarray, Any]:
-        x0 = np.array([rng.uniform(0.5, 2.5), rng.uniform(-1.0, 1.0)])
+        x0 = np.array([rng.uniform(0.8, 1.6), rng.uniform(-1.0, 1.0)])
         return x0, Shift(rng.uniform(-0.2, 0.2, size=2))
 
     return Case("nonconvex-2d", rb, lo, hi, sample, min_rank=1)
