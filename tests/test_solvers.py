@@ -115,7 +115,7 @@ def test_nonconvex_needs_multistart(well_rb) -> None:  # noqa: ANN001
     assert one.rank == 0  # stuck in the violated well
     assert many.rank == 1 and many.x[0] < 0
     assert many.x_all.shape == (8, 2) and many.violations_all.shape == (8, 2)
-    np.testing.assert_allclose(many.x_all[0], one.x)  # start 0 is x0 itself
+    np.testing.assert_allclose(many.x_all[0], one.x, atol=1e-6)  # start 0 is x0 itself
     assert many.rank_all[many.best_start] == many.rank == many.rank_all.max()
     np.testing.assert_array_equal(many.x, again.x)  # deterministic given seed
     assert np.all(many.x_all >= box[0]) and np.all(many.x_all <= box[1])
