@@ -12,7 +12,8 @@ plan made at t, and each rule's violation of the executed motion over [t, t + dt
 (``planner.evaluate_motion`` on the scene perceived at t).
 
 End reasons (``run.json["end_reason"]``): ``time_limit``, ``arrived``,
-``ego_removed``, ``teleported``, ``not_departed``, ``sumo_error``, ``error``.
+``ego_removed``, ``teleported``, ``off_route``, ``not_departed``, ``sumo_error``,
+``error``.
 The parquet is written in a ``finally`` (rows so far are kept on any failure) and
 ``run.json`` last, atomically (tmp + rename): a run directory is complete when
 run.json exists.
@@ -69,6 +70,7 @@ class RunSpec:
     extend_route: bool = False
     duration_from_takeover: bool = False
     jaywalkers: list[Any] = field(default_factory=list)
+    sumocfg: Path | None = None  # rewritten without <gui_only> for headless sumo
 
 
 def _planner_dict(planner: dict[str, Any], method: str | None, seed: int,
@@ -159,7 +161,7 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
     cfg_begin = _time_value(vals.get("begin", "0"))
     seed_v = 0 if seed is None else int(seed)
     method = method or (planner or {}).get("method", "time-scale")
-    args = ["-c", str(cfg.resolve())]
+    args = []
     if seed is not None:
         args += ["--seed", str(seed_v)]
     args += list(sumo_args or [])
@@ -170,7 +172,7 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
         radius=float(radius), ego_id="" if ego == "auto" else ego,
         auto_ego=ego == "auto", strict_present=ego != "auto",
         takeover=None if ego == "auto" else max(float(begin), cfg_begin),
-        extend_route=True, duration_from_takeover=True,
+        extend_route=True, duration_from_takeover=True, sumocfg=cfg.resolve(),
     )
 
 
@@ -325,7 +327,7 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
     from lexsumo.sumo.controller import EgoController, EgoFault
     from lexsumo.sumo.network import load_network
     from lexsumo.sumo.pedestrians import Jaywalker
-    from lexsumo.sumo.session import SumoSession, sumo_errors
+    from lexsumo.sumo.session import SumoSession, headless_config, sumo_errors
 
     if replan_every < 1:
         raise ValueError(f"replan_every must be an integer >= 1, got {replan_every}")
@@ -356,7 +358,11 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
         (out / stale).unlink(missing_ok=True)
     fcd = out / "fcd.xml"
     err_log = out / "sumo.log"
-    args = list(spec.sumo_args) + [
+    args = list(spec.sumo_args)
+    if spec.sumocfg is not None:
+        cfg = spec.sumocfg if gui else headless_config(spec.sumocfg, out / "sumo.sumocfg")
+        args = ["-c", str(cfg), *args]
+    args += [
         "--fcd-output", str(fcd),
         "--collision.check-junctions", "true",
         "--collision.action", "warn",
@@ -429,7 +435,8 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
                     rows.append(row)
                     timings["sumo_ms"].append(sumo_ms)
                     timings["perceive_ms"].append(row["_perceive_ms"])
-                    timings["plan_ms"].append(row["plan_ms"])
+                    if row.get("_planned", True):
+                        timings["plan_ms"].append(row["plan_ms"])
                     timings["actuate_ms"].append(row["_actuate_ms"])
                     if bar is not None:
                         bar.update(1)

@@ -23,7 +23,7 @@ SUMO's read-back (which SUMO recomputes from the jump and clips) is never used.
 evaluated on the motion reconstructed from successive SUMO poses.
 
 Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed", "teleported",
-"sumo_error"}``; arrival at the route's end sets ``finished`` and ``end_reason =
+"off_route"}``; arrival at the route's end sets ``finished`` and ``end_reason =
 "arrived"``.
 """
 
@@ -43,6 +43,7 @@ from lexsumo.sumo.perceive import Perception, angle_from_yaw, footprints_overlap
 
 KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exact pose / off-road
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
+OFF_ROUTE_LAT = 30.0  # m from the route centreline: the ego has left its route (a fault)
 EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
 COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
 STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line
@@ -239,8 +240,14 @@ class EgoController:
         self.takeover_at = t
 
     def _maybe_extend(self) -> None:
+        """Append successor edges while less than EXTEND_AHEAD m of route remain."""
         if not self.extend_route or self.route is None:
             return
+        if self.route.length - self.route._last_s >= EXTEND_AHEAD:
+            return
+        v = self.sumo.vehicle
+        if v.getRoadID(self.ego_id).startswith(":"):
+            return  # SUMO refuses a new route on a junction-internal lane: next step
         added = []
         while self.route.length - self.route._last_s < EXTEND_AHEAD:
             nxt = self.net.straightest_next(self.route.edges[-1], self.vclass)
@@ -249,7 +256,6 @@ class EgoController:
             self.route.extend([nxt])
             added.append(nxt)
         if added:
-            v = self.sumo.vehicle
             idx = v.getRouteIndex(self.ego_id)
             old = list(v.getRoute(self.ego_id))
             v.setRoute(self.ego_id, old[max(idx, 0):] + added)
@@ -318,8 +324,9 @@ class EgoController:
             self._plan = self.planner.plan(per.scene)
             self._plan_t = t
             plan_ms = float(getattr(self._plan, "plan_ms", (time.perf_counter() - t1) * 1e3))
+            planned = True
         else:
-            plan_ms = 0.0
+            plan_ms, planned = 0.0, False
         plan = self._plan
         u = np.asarray(plan.u, dtype=float).reshape(-1, 2)
         p_dt = float(getattr(getattr(self.planner, "config", None), "dt", self.dt) or self.dt)
@@ -336,7 +343,10 @@ class EgoController:
         viol = self.planner.evaluate_motion(per.scene, motion, self.dt)
         t4 = time.perf_counter()
         self._actuate(new_st, float(u0[0]))
-        s_new, _ = self.route.project(np.array([new_st.x, new_st.y]))
+        s_new, lat_new = self.route.project(np.array([new_st.x, new_st.y]))
+        if abs(lat_new) > OFF_ROUTE_LAT:
+            raise EgoFault("off_route", f"ego {self.ego_id!r} is {abs(lat_new):.0f} m off its "
+                           f"route at t={t + self.dt:g} s")
         if self.route.length - s_new <= 0.5 * self.length + ARRIVE_MARGIN:
             self.finished, self.end_reason = True, "arrived"
         else:
@@ -360,6 +370,7 @@ class EgoController:
         row["_perceive_ms"] = (t1 - t0) * 1e3
         row["_actuate_ms"] = ((t3 - t2) + (t5 - t4)) * 1e3
         row["_eval_ms"] = (t4 - t3) * 1e3
+        row["_planned"] = planned
         return row
 
     def _stop_lines(self, st: EgoState) -> list[dict]:

@@ -281,12 +281,12 @@ class RoutePath:
     """
 
     def __init__(self, net: NetworkGeometry, edges: list[str], lane_k: int = 0,
-                 vclass: str = "passenger") -> None:
+                 vclass: str = "passenger", last_s: float = 0.0) -> None:
         self.net, self.vclass, self.lane_k = net, vclass, lane_k
         self.edges: list[str] = []
         self.xy = np.zeros((0, 2))
         self.s = np.zeros(0)
-        self._last_s = 0.0
+        self._last_s = last_s
         self.extend(edges)
 
     def extend(self, edges: list[str]) -> None:

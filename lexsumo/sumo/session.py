@@ -155,3 +155,29 @@ def resolve_option_path(module: Any, option: str) -> Path | None:
         if c.exists():
             return c
     return Path(os.path.abspath(val))
+
+
+def headless_config(cfg: Path, dest: Path) -> Path:
+    """A copy of ``cfg`` at ``dest`` without its ``<gui_only>`` section.
+
+    Headless sumo rejects gui-only options (``osg-view`` in the wheel's Braunschweig
+    game). Input paths that exist relative to the original are made absolute; other
+    relative paths (outputs) now resolve next to ``dest``, i.e. in the run directory.
+    """
+    import xml.etree.ElementTree as ET
+
+    tree = ET.parse(cfg)
+    root = tree.getroot()
+    for sec in list(root):
+        if sec.tag == "gui_only":
+            root.remove(sec)
+    for el in root.iter():
+        val = el.attrib.get("value")
+        if not val or el.tag in ("begin", "end", "step-length"):
+            continue
+        parts = [p.strip() for p in val.split(",")]
+        if all(p and not os.path.isabs(p) and (cfg.parent / p).exists() for p in parts):
+            el.set("value", ",".join(str((cfg.parent / p).resolve()) for p in parts))
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    tree.write(dest)
+    return dest

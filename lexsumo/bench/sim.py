@@ -1,0 +1,72 @@
+"""``lexsumo bench sim``: closed-loop SUMO runs, real-time factor and per-step time split.
+
+Per (scenario, method, replan_every): one warm-up run (JIT compile, network parse)
+then one measured run. Reported per step, medians over the run's steps: ``sumo_ms``
+(``simulationStep``), ``perceive_ms`` (Scene from SUMO), ``plan_ms`` (over the steps
+that planned), ``actuate_ms`` (integrate + moveToXY + speed + route/jaywalker
+upkeep); ``realtime_factor`` = simulated s / wall s of the whole measured run.
+
+Targets (issue 4): perceive + actuate <= 1 ms per step; >= 50x real time on the
+infeasible jaywalker at 0.1 s steps.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+# (scenario, method, replan_every, duration s, quick?)
+CASES = [
+    ("jaywalker_infeasible", "time-scale", 1, 12.0, True),
+    ("jaywalker_infeasible", "time-scale", 5, 12.0, True),
+    ("jaywalker_infeasible", "sumo", 1, 12.0, True),
+    ("jaywalker_feasible", "central-path", 5, 10.0, False),
+    ("post_overtake", "dws", 5, 10.0, False),
+    ("arterial_traffic", "time-scale", 5, 60.0, False),
+    ("arterial_traffic", "sumo", 1, 60.0, True),
+]
+
+
+def measure(scenario: str, method: str, replan_every: int, duration: float,
+            out: Path) -> dict:
+    """One warm-up and one measured run; the bench row."""
+    from lexsumo import simulate
+
+    path = ROOT / "scenarios" / f"{scenario}.toml"
+    simulate.run(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
+                 overrides={"scenario.duration": min(duration, 1.5)})
+    res = simulate.run(path, method=method, out_dir=out / "run", replan_every=replan_every,
+                       overrides={"scenario.duration": duration})
+    s = res["summary"]
+    t = s["timing_ms"]
+    return {
+        "scenario": scenario, "method": method, "replan_every": replan_every,
+        "step_length": res["step_length"], "steps": s["steps"],
+        "realtime_factor": s["realtime_factor"], "sumo_ms": t["sumo_ms"],
+        "perceive_ms": t["perceive_ms"], "plan_ms": t["plan_ms"],
+        "actuate_ms": t["actuate_ms"], "end_reason": res["end_reason"],
+    }
+
+
+def main(args: argparse.Namespace) -> int:
+    quick = bool(getattr(args, "quick", False))
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="lexsumo-bench-sim-") as tmp:
+        for i, (scn, method, k, dur, in_quick) in enumerate(CASES):
+            if quick and not in_quick:
+                continue
+            d = min(dur, 4.0) if quick else dur
+            rows.append(measure(scn, method, k, d, Path(tmp) / str(i)))
+            r = rows[-1]
+            print(f"{r['scenario']:22s} {r['method']:12s} k={r['replan_every']} "
+                  f"{r['realtime_factor']:7.1f}x  sumo {r['sumo_ms']:.3f}  perceive "
+                  f"{r['perceive_ms']:.3f}  plan {r['plan_ms']:.2f}  actuate "
+                  f"{r['actuate_ms']:.3f} ms/step  ({r['steps']} steps, {r['end_reason']})",
+                  flush=True)
+    if getattr(args, "json", None):
+        Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
+    return 0
