@@ -18,6 +18,7 @@ from conftest import RULES, StubPlanner
 
 from lexsumo import simulate
 from lexsumo.scenario import load_scenario, replace
+from lexsumo.scene import Scene, make_scene
 from lexsumo.sumo.controller import EgoController
 from lexsumo.sumo.network import load_network
 from lexsumo.sumo.session import SumoSession
@@ -86,6 +87,30 @@ def test_perception_scene_local_frame_centre_and_direction() -> None:
         # oncoming polylines are ordered along their own travel direction (-x here)
         assert all(sc.lane_xy[i, -1, 0] < sc.lane_xy[i, 0, 0] for i in onc)
         assert np.hypot(*sc.goal_xy) == pytest.approx(60.0, abs=1.0)
+        # the fast Scene fill equals the contract's make_scene on the same content
+        lanes = [{"xy": sc.lane_xy[i], "width": sc.lane_width[i], "ok": sc.lane_ok[i],
+                  "speed": sc.lane_speed[i]} for i in lanes]
+        agents = [{"xy": sc.agent_xy[i], "vel": sc.agent_vel[i],
+                   "heading": sc.agent_heading[i], "length": sc.agent_length[i],
+                   "width": sc.agent_width[i], "mass": sc.agent_mass[i],
+                   "kind": sc.agent_kind[i]} for i in np.flatnonzero(sc.agent_mask)]
+        ref = make_scene(lanes, agents, tuple(sc.goal_xy), float(sc.ego_v))
+        for name, a, b in zip(Scene._fields, sc, ref, strict=True):
+            assert np.asarray(a).dtype == np.asarray(b).dtype, name
+            np.testing.assert_allclose(a, b, atol=1e-9, err_msg=name)
+
+
+def test_numpy_bicycle_step_matches_dynamics() -> None:
+    from lexsumo import dynamics
+    from lexsumo.sumo.controller import bicycle_step
+
+    p = dynamics.VehicleParams()
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        s = np.array([*rng.normal(0, 50, 2), rng.uniform(-3, 3), rng.uniform(0, 22)])
+        a, d = rng.choice([0.0, 1e-5, rng.uniform(-6, 3)]), rng.uniform(-0.5, 0.5)
+        np.testing.assert_allclose(bicycle_step(s, a, d, 0.1, p),
+                                   np.asarray(dynamics.step(s, a, d, 0.1, p)), atol=1e-12)
 
 
 # --------------------------------------------------------------- actuation / overtake

@@ -30,7 +30,6 @@ from lexsumo.scene import (
     MAX_LANES,
     EgoState,
     Scene,
-    make_scene,
     resample_polyline,
     vec_world_to_local,
     world_to_local,
@@ -129,28 +128,32 @@ class Perception:
         self._lane_cache_xy = None
 
     # ------------------------------------------------------------------ lanes
-    def _lanes_world(self, xy: np.ndarray) -> list[dict]:
+    def _lanes_world(self, xy: np.ndarray) -> dict:
+        """Padded world-frame lane arrays near ``xy`` (cached until the ego moved 2 m)."""
         if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
             return self._lane_cache
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         # route lanes first among equally near ones; cap at MAX_LANES by distance
         order = sorted(range(len(idx)),
                        key=lambda k: (round(dist[k], 1), idx[k] not in self.ok_lanes))
-        out = []
+        order = order[:MAX_LANES]
+        L = MAX_LANES
+        c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
+             "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
+             "ids": []}
         back, fwd = LANE_BACK_FRAC * self.radius, self.radius
-        for k in order[:MAX_LANES]:
+        for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
             s_c, _ = project(lane.shape, lane.s, xy)
             poly = crop_polyline(lane.shape, lane.s, s_c - back, s_c + fwd)
-            out.append({
-                "id": lane.id,
-                "world": resample_polyline(poly, LANE_POINTS),
-                "width": lane.width,
-                "ok": 1.0 if idx[k] in self.ok_lanes else 0.0,
-                "speed": lane.speed,
-            })
-        self._lane_cache_xy, self._lane_cache = xy.copy(), out
-        return out
+            c["xy"][row] = resample_polyline(poly, LANE_POINTS)
+            c["width"][row] = lane.width
+            c["ok"][row] = 1.0 if idx[k] in self.ok_lanes else 0.0
+            c["speed"][row] = lane.speed
+            c["mask"][row] = True
+            c["ids"].append(lane.id)
+        self._lane_cache_xy, self._lane_cache = xy.copy(), c
+        return c
 
     # ----------------------------------------------------------------- agents
     def agents(self, ego: EgoState, t: float) -> tuple[list[Agent], int]:
@@ -195,38 +198,45 @@ class Perception:
         ``extra``: virtual agents in the world frame (e.g. a red light's stop line, see
         ``EgoController``), dicts with ``xy (2,)``, ``heading``, ``length``, ``width``;
         they come first in the Scene but are not counted in ``n_agents``.
+
+        The Scene is filled directly with the padded layout of ``scene.make_scene``
+        (same shapes, dtypes and defaults; lanes are already resampled), which is
+        several times cheaper than going through lists of dicts every step.
         """
         xy = np.array([ego.x, ego.y])
-        lanes_w = self._lanes_world(xy)
-        lanes = []
-        if lanes_w:
-            world = np.stack([ln["world"] for ln in lanes_w])
-            local = world_to_local(ego, world)
-            lanes = [{"xy": local[i], "width": ln["width"], "ok": ln["ok"],
-                      "speed": ln["speed"]} for i, ln in enumerate(lanes_w)]
+        lw = self._lanes_world(xy)
+        lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
         agents, n = self.agents(ego, t)
         extra = extra or []
         agents = agents[: MAX_AGENTS - len(extra)]
-        ag = []
-        for e in extra:
-            ag.append({"xy": world_to_local(ego, np.asarray(e["xy"], float)),
-                       "vel": np.zeros(2),
-                       "heading": math.remainder(e["heading"] - ego.yaw, 2 * math.pi),
-                       "length": e["length"], "width": e["width"],
-                       "mass": e.get("mass", DEFAULT_MASS), "kind": KIND_VEHICLE})
-        if agents:
-            axy = world_to_local(ego, np.array([[a.x, a.y] for a in agents]))
-            avel = vec_world_to_local(ego, np.array([[a.vx, a.vy] for a in agents]))
-            for i, a in enumerate(agents):
-                ag.append({"xy": axy[i], "vel": avel[i],
-                           "heading": math.remainder(a.heading - ego.yaw, 2 * math.pi),
-                           "length": a.length, "width": a.width, "mass": a.mass,
-                           "kind": a.kind})
+        A = MAX_AGENTS
+        a_xy, a_vel = np.zeros((A, 2)), np.zeros((A, 2))
+        a_head, a_len, a_wid = np.zeros(A), np.full(A, 0.5), np.full(A, 0.5)
+        a_mass, a_kind = np.full(A, 75.0), np.full(A, KIND_PEDESTRIAN, dtype=np.int64)
+        a_mask = np.zeros(A, dtype=bool)
+        rows = [(e["xy"][0], e["xy"][1], e["heading"], 0.0, 0.0, e["length"], e["width"],
+                 e.get("mass", DEFAULT_MASS), KIND_VEHICLE) for e in extra]
+        rows += [(a.x, a.y, a.heading, a.vx, a.vy, a.length, a.width, a.mass, a.kind)
+                 for a in agents]
+        if rows:
+            m = np.asarray(rows, dtype=np.float64)
+            k = len(rows)
+            a_xy[:k] = world_to_local(ego, m[:, 0:2])
+            a_vel[:k] = vec_world_to_local(ego, m[:, 3:5])
+            a_head[:k] = np.remainder(m[:, 2] - ego.yaw + np.pi, 2 * np.pi) - np.pi
+            a_len[:k], a_wid[:k], a_mass[:k] = m[:, 5], m[:, 6], m[:, 7]
+            a_kind[:k] = m[:, 8].astype(np.int64)
+            a_mask[:k] = True
         s_ego, lat = self.route.project(xy)
-        goal_w = self.route.point(s_ego + self.radius)
-        goal = world_to_local(ego, goal_w)
-        scene = make_scene(lanes, ag, (float(goal[0]), float(goal[1])), ego.v)
-        return Perceived(scene, agents, n, s_ego, lat, [ln["id"] for ln in lanes_w])
+        goal = world_to_local(ego, self.route.point(s_ego + self.radius))
+        scene = Scene(
+            lane_xy=lane_xy, lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
+            lane_speed=lw["speed"].copy(), lane_mask=lw["mask"].copy(),
+            agent_xy=a_xy, agent_vel=a_vel, agent_heading=a_head, agent_length=a_len,
+            agent_width=a_wid, agent_mass=a_mass, agent_kind=a_kind, agent_mask=a_mask,
+            goal_xy=np.asarray(goal, dtype=np.float64), ego_v=np.asarray(ego.v, np.float64),
+        )
+        return Perceived(scene, agents, n, s_ego, lat, list(lw["ids"]))
 
 
 def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:
