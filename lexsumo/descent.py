@@ -1,7 +1,8 @@
 """Projected steepest descent with a backtracking line search and λ schedules (one start).
 
 ``descend(cfg, level_fn, x0, lo, hi)`` runs one whole solve inside a single
-``lax.while_loop`` (traceable; ``lexsumo.solvers`` vmaps and jits it over starts).
+``lax.while_loop`` (traceable; ``lexsumo.solvers`` vmaps and jits it over starts and
+calls it in box-scaled coordinates, see there).
 
 Objective. Every method minimises ``F(x) = w(λ) · T(L(x))`` where ``L(x) (N,)`` are the
 level violations: the normalised candidate (``T = L``, ``w = λ^(-i)``), the weighted
@@ -9,16 +10,21 @@ sum (``T = L``, fixed ``w``) or the DWS loss (``T = -R(L)``, ``w = 1``).
 
 Step. Direction ``u = -g/‖g‖`` (normalised steepest descent, so the step length is in
 units of x whatever the scale λ^(-j) of the active level); the trial point follows the
-projection arc ``x(s) = clip(x + s u, lo, hi)``. Backtracking Armijo: start at
-``s = min(grow · s_prev, step_max)``, accept the first ``s`` with
-``F(x(s)) - F(x) <= c1 · g · (x(s) - x)`` (the Armijo rule along the projection arc,
-Bertsekas 1976), else ``s ← beta · s``, at most ``max_ls`` trials; if none is accepted x
-stays and the next iteration starts from the shrunken s. The decrease ``F(x(s)) - F(x)``
-is evaluated level by level (``Σ w_i (T_i(x(s)) - T_i(x))``), so it stays exact when
-higher levels are constant and lower-level terms are 1e-50 of the total.
+projection arc ``x(s) = clip(x + s u, lo, hi)``. Backtracking Armijo: accept the first
+``s`` with ``F(x(s)) - F(x) <= c1 · g · (x(s) - x)`` (the Armijo rule along the
+projection arc, Bertsekas 1976), else ``s ← beta · s``, at most ``max_ls`` trials; if
+none is accepted x stays and the next iteration starts from the shrunken s. The
+decrease ``F(x(s)) - F(x)`` is evaluated level by level (``Σ w_i (T_i(x(s)) -
+T_i(x))``), so it stays exact when higher levels are constant and lower-level terms
+are 1e-50 of the total.
 
-Stationarity. ``σ = ‖P g‖ · λ^j`` where ``P g`` is the projected gradient (components
-pushing out of an active bound zeroed) and ``j`` the rank of x (first level with
+Trial length (``step_rule``): "bb" (default) starts from the Barzilai-Borwein length
+``‖Δx‖² / (Δx · Δĝ) · ‖ĝ‖`` computed on the scaled gradient ĝ = λ^j g of the active
+level j (falls back to "grow" when j changed or Δx · Δĝ <= 0); "grow" starts from
+``min(grow · s_prev, step_max)``. The first iteration tries ``step0``.
+
+Stationarity. ``σ = ‖P ĝ‖``, the projected (components pushing out of an active bound
+zeroed) scaled gradient ĝ = λ^j g, where ``j`` is the rank of x (first level with
 ``L_j > RANK_TOL``, capped at N-1): the gradient of ``f/λ^(N-j)``, i.e. measured on the
 level being worked on. For weighted-sum and DWS ``σ = ‖P g‖``.
 

@@ -12,6 +12,18 @@ Methods (``METHODS``):
 
 Line search, schedules and termination conditions: see ``lexsumo.descent``.
 
+Scaling (option ``scale``, default "box"): the descent runs in z = (x - lo) / (hi - lo)
+for every coordinate with a finite box (z = x otherwise), a diagonal preconditioner
+that makes steepest descent independent of the variables' units (e.g. m/s² vs rad);
+``step0``, ``step_max`` and ``xtol`` are then in units of the box width.
+
+Options (defaults; see ``OPTIONS`` per method): lam0 = 1, rho (time-scale 1.5,
+central-path 4), lam_max = 1e8, k = 1, k_max = 10, inner_max = 50, max_iter
+(time-scale 100, central-path 2000, weighted-sum/dws 300), gtol = 1e-6, xtol = 1e-9,
+step0 = 1, step_max = 1e3, step_rule = "bb", grow = 2, beta = 0.5, c1 = 1e-4, max_ls
+(8 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
+(dws), tol = RANK_TOL (multi-start selection), start_scale = 1, history = False.
+
 Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds) and starts
 1..K-1 are drawn from ``seed``: uniform in [lo, hi] for coordinates with both bounds
 finite, else ``x0 + start_scale · N(0, 1)`` clipped to the bounds (``start_scale``

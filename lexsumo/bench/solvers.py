@@ -7,7 +7,8 @@ each solver (compilation) is timed separately and excluded. ``min_rank_share`` i
 share of instances whose returned rank equals the minimum rank: the case's known
 minimum rank, else the lowest-violating rank any run reached on that instance.
 
-Row keys: method, schedule, case, starts, n, median_ms, p99_ms, min_rank_share,
+Row keys: method, schedule, case, starts, n, median_ms, p99_ms (wall time per solve),
+cpu_median_ms (process CPU time per solve: less sensitive to a loaded machine), min_rank_share,
 mean_iterations, compile_s, speedup_vs_preemptive (median of preemptive with 1 start
 on the same case / this median).
 """
@@ -36,25 +37,27 @@ CONFIGS: list[tuple[str, str, dict[str, Any]]] = [
 
 def _run_config(
     case: Case, method: str, opts: dict[str, Any], starts: int, inst: list
-) -> tuple[list[float], list[int], list[int], float]:
+) -> tuple[list[float], list[float], list[int], list[int], float]:
     solver = make_solver(case.rb, method, len(case.lo), starts=starts, **opts)
     x0, d = inst[0]
     t0 = time.perf_counter()
     solver(x0, case.lo, case.hi, data=d, seed=0)
     compile_s = time.perf_counter() - t0
-    ms, ranks, its = [], [], []
+    ms, cpu, ranks, its = [], [], [], []
     for k, (x0, d) in enumerate(inst):
+        c0 = time.process_time()
         r = solver(x0, case.lo, case.hi, data=d, seed=k)
+        cpu.append((time.process_time() - c0) * 1e3)
         ms.append(r.wall_ms)
         ranks.append(r.rank)
         its.append(r.iterations)
-    return ms, ranks, its, compile_s
+    return ms, cpu, ranks, its, compile_s
 
 
 def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict[str, Any]]:
     """Run every case x config x starts; returns the JSON rows."""
-    n = 8 if quick else 40
-    n_slow = 4 if quick else 10  # preemptive with 16 starts (sequential scipy solves)
+    n = 8 if quick else 30
+    n_slow = 4 if quick else 6  # preemptive with 16 starts (sequential scipy solves)
     rows: list[dict[str, Any]] = []
     for case in cases or all_cases():
         rng = np.random.default_rng(12345)
@@ -63,15 +66,15 @@ def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict
         for method, schedule, opts in CONFIGS:
             for starts in (1, 16):
                 sub = inst[:n_slow] if (method == "preemptive" and starts > 1) else inst
-                ms, ranks, its, comp = _run_config(case, method, opts, starts, sub)
-                raw.append((method, schedule, starts, ms, ranks, its, comp))
+                ms, cpu, ranks, its, comp = _run_config(case, method, opts, starts, sub)
+                raw.append((method, schedule, starts, ms, cpu, ranks, its, comp))
         # reference minimum rank: known, else the best (highest) rank reached by any run
         ref = np.full(n, case.min_rank if case.min_rank is not None else -1)
         if case.min_rank is None:
             for *_, ranks, _its, _c in raw:
                 ref[: len(ranks)] = np.maximum(ref[: len(ranks)], ranks)
         pre = next(np.median(r[3]) for r in raw if r[0] == "preemptive" and r[2] == 1)
-        for method, schedule, starts, ms, ranks, its, comp in raw:
+        for method, schedule, starts, ms, cpu, ranks, its, comp in raw:
             med = float(np.median(ms))
             rows.append(
                 {
@@ -82,6 +85,7 @@ def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict
                     "n": len(ms),
                     "median_ms": round(med, 4),
                     "p99_ms": round(float(np.percentile(ms, 99)), 4),
+                    "cpu_median_ms": round(float(np.median(cpu)), 4),
                     "min_rank_share": round(
                         float(np.mean(np.asarray(ranks) >= ref[: len(ranks)])), 4
                     ),
@@ -94,9 +98,9 @@ def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict
 
 
 def format_table(rows: list[dict[str, Any]]) -> str:
-    cols = ["case", "method", "schedule", "starts", "n", "median_ms", "p99_ms",
+    cols = ["case", "method", "schedule", "starts", "n", "median_ms", "p99_ms", "cpu_median_ms",
             "min_rank_share", "mean_iterations", "speedup_vs_preemptive", "compile_s"]
-    head = ["case", "method", "schedule", "K", "n", "median ms", "p99 ms", "min-rank",
+    head = ["case", "method", "schedule", "K", "n", "median ms", "p99 ms", "cpu ms", "min-rank",
             "iters", "x preempt", "compile s"]
     table = [head] + [[str(r[c]) for c in cols] for r in rows]
     widths = [max(len(row[i]) for row in table) for i in range(len(head))]
