@@ -368,3 +368,11 @@ def test_scenario_module_does_not_import_sumo():
         "sumolib",
         "sumo",
     }
+
+
+def test_shipped_planner_tables_are_valid_planner_configs():
+    from lexsumo.planner import PlannerConfig
+
+    for path in SCENARIOS:
+        cfg = PlannerConfig.from_dict(load_scenario(path).planner)
+        assert cfg.method == "time-scale", path.name
