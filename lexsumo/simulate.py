@@ -180,10 +180,11 @@ def _get_planner(cfg: dict[str, Any]) -> Any:
     """One Planner (and one JIT compile) per planner config per process."""
     from lexsumo.planner import Planner, PlannerConfig
 
-    key = json.dumps(cfg, sort_keys=True, default=str)
+    config = PlannerConfig.from_dict(cfg)
+    key = repr(config)  # equal configs share one Planner (and its compiled solver)
     p = _PLANNERS.get(key)
     if p is None:
-        p = _PLANNERS[key] = Planner(PlannerConfig.from_dict(cfg))
+        p = _PLANNERS[key] = Planner(config)
     if hasattr(p, "reset"):
         p.reset()
     elif hasattr(p, "_prev_u"):

@@ -443,7 +443,7 @@ class EgoController:
             row = {
                 "time": pt, "x": pst.x, "y": pst.y, "heading": pst.yaw, "speed": pst.v,
                 "accel": (st.v - pst.v) / dt, "steer": self._steer_estimate(pst.v, dyaw / dt),
-                "rank": -1, "plan_ms": 0.0, "n_agents": int(pper.n_agents),
+                "rank": self._rank(viol), "plan_ms": 0.0, "n_agents": int(pper.n_agents),
                 "collision": bool(pcoll),
             }
             for name in self.rule_names:
@@ -468,6 +468,11 @@ class EgoController:
         self._update_jaywalkers(t, np.array([st.x, st.y]))
         self._maybe_extend()
         return row
+
+    def _rank(self, viol: dict) -> int:
+        """Rank of the executed step's violations (-1 if the planner cannot rank)."""
+        f = getattr(self.planner, "rank", None)
+        return int(f(viol)) if callable(f) else -1
 
     def _steer_estimate(self, v: float, yaw_rate: float) -> float:
         """Steering angle rad that the bicycle model needs for this yaw rate at speed v."""

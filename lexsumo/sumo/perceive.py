@@ -133,6 +133,11 @@ class Perception:
         if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
             return self._lane_cache
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
+        # junction-internal lanes off the route (turns of other approaches) overlap the
+        # ego's path with turning speed limits and crowd out real lanes: leave them out
+        keep = [k for k in range(len(idx))
+                if idx[k] in self.ok_lanes or not self.net.lanes[idx[k]].internal]
+        idx, dist = idx[keep], dist[keep]
         # route lanes first among equally near ones; cap at MAX_LANES by distance
         order = sorted(range(len(idx)),
                        key=lambda k: (round(dist[k], 1), idx[k] not in self.ok_lanes))
