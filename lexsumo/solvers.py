@@ -47,7 +47,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from lexsumo.descent import DescentConfig, descend
-from lexsumo.rulebook import RANK_TOL, Rulebook, select_best
+from lexsumo.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
 
 METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
 
@@ -293,9 +293,8 @@ class Solver:
 
     def _result(self, out: dict[str, Any], wall_ms: float) -> SolveResult:
         b = int(out["best"])
-        rank_all = np.asarray(
-            [self.rb.rank(v, self.tol) for v in np.asarray(out["violations"])], dtype=int
-        )
+        viol = np.asarray(out["violations"], dtype=np.float64)
+        rank_all = np.asarray(rank_of_levels(viol @ self.rb.level_matrix, self.tol), dtype=int)
         hist = None
         if "hist_lam" in out:
             n_it = int(out["iterations"][b])
