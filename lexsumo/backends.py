@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import multiprocessing as mp
 import os
+import shutil
 import sys
 from collections.abc import Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -18,7 +19,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
-from lexsumo.batch import commit_files, execute_run
+from lexsumo.batch import TMP_PREFIX, commit_files, execute_run
 from lexsumo.batch_spec import RunTask
 
 __all__ = ["iter_local", "iter_ray", "WORKER_ENV"]
@@ -30,7 +31,7 @@ WORKER_ENV = {
     "MKL_NUM_THREADS": "1",
     "XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
 }
-MAX_ATTEMPTS = 2  # a run whose worker process dies is retried once in a fresh pool
+MAX_ATTEMPTS = 3  # a run whose worker process dies is retried in a fresh pool
 
 
 @contextlib.contextmanager
@@ -58,9 +59,11 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
 
 
 def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
-               isolate: bool = False) -> Iterator[dict[str, Any]]:
+               isolate: bool = True) -> Iterator[dict[str, Any]]:
     """Run ``tasks`` in a ``spawn`` process pool of ``workers`` processes.
 
+    ``isolate``: a fresh process for every run (``max_tasks_per_child=1``): libsumo keeps
+    process-global state, and a second simulation in the same process is not safe.
     A worker process that dies (e.g. SUMO aborts) breaks the pool: the unfinished runs
     are resubmitted to a fresh pool, and a run caught in ``MAX_ATTEMPTS`` broken pools is
     recorded as failed. On interruption the pool is shut down and its processes ended.
@@ -96,7 +99,9 @@ def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
                 _terminate(pool)
                 raise
             pool.shutdown(wait=True)
-            for task in broken:
+            for task in broken:  # its worker is gone: drop what it left half-written
+                for tmp in runs_dir.glob(f"{TMP_PREFIX}{task.run_id}-*"):
+                    shutil.rmtree(tmp, ignore_errors=True)
                 if attempts[task.run_id] >= MAX_ATTEMPTS:
                     yield _record_failure(task, runs_dir, RuntimeError(
                         f"worker process died {attempts[task.run_id]} times"))
@@ -142,8 +147,11 @@ def _ray_execute(task: RunTask) -> dict[str, Any]:
 
 
 def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
-             workers: int | None = None) -> Iterator[dict[str, Any]]:
+             workers: int | None = None, isolate: bool = True) -> Iterator[dict[str, Any]]:
     """Submit each task as a Ray task (``num_cpus=1``) and commit results as they finish.
+
+    ``isolate``: each Ray worker process runs one task and exits (``max_calls=1``), for
+    the same reason as :func:`iter_local`; a task whose worker dies is retried once.
 
     ``address`` ``HOST:PORT`` connects to a running cluster; ``None`` starts a local
     instance (``workers`` CPUs). Result files travel back through the object store, so
@@ -173,7 +181,8 @@ def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
                              ) from None
         started = True
     env = {k: os.environ.get(k, v) for k, v in WORKER_ENV.items()}
-    remote = ray.remote(num_cpus=1, max_retries=1)(_ray_execute).options(
+    remote = ray.remote(num_cpus=1, max_retries=1, max_calls=1 if isolate else 0)(
+        _ray_execute).options(
         runtime_env={"env_vars": env})
     refs: dict[Any, RunTask] = {}
     try:

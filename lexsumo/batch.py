@@ -275,7 +275,7 @@ def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any]) -> Non
 def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int | None = None,
               backend: str = "local", address: str | None = None, resume: bool = False,
               runner: str | None = None, progress: bool = True, retry_failed: bool = False,
-              isolate: bool = False) -> BatchResult:
+              isolate: bool = True) -> BatchResult:
     """Run every run of ``spec`` into ``out_dir`` (see the module docstring).
 
     Args:
@@ -286,7 +286,8 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
         resume: skip complete runs, redo incomplete ones.
         runner: ``"module:function"`` replacing the spec's run function.
         retry_failed: with ``resume``, also redo runs recorded as failed.
-        isolate: local backend: a fresh process per run (``max_tasks_per_child=1``).
+        isolate: a fresh worker process per run (local ``max_tasks_per_child=1``, Ray
+            ``max_calls=1``); libsumo cannot safely run two simulations in one process.
     """
     from lexsumo import backends
 
@@ -313,7 +314,7 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
         if backend == "local":
             outcomes = backends.iter_local(todo, out / RUNS, n_workers, isolate)
         else:
-            outcomes = backends.iter_ray(todo, out / RUNS, address, workers)
+            outcomes = backends.iter_ray(todo, out / RUNS, address, workers, isolate)
         for o in outcomes:
             res.outcomes.append(o)
             if o["status"] == "ok":

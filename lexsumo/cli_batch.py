@@ -38,8 +38,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="skip complete runs in DIR, redo incomplete ones")
     p.add_argument("--retry-failed", action="store_true",
                    help="with --resume, also redo runs recorded as failed")
-    p.add_argument("--isolate", action="store_true",
-                   help="local backend: a fresh worker process for every run")
+    p.add_argument("--reuse-workers", action="store_true",
+                   help="run several simulations per worker process (faster start-up; "
+                        "only if the run function is safe to call repeatedly)")
     p.add_argument("--runner", metavar="MODULE:FUNC", default=None,
                    help="run function replacing the spec's (default lexsumo.simulate:run)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -65,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
         res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
                         address=args.address, resume=args.resume, runner=args.runner,
                         progress=not args.no_progress, retry_failed=args.retry_failed,
-                        isolate=args.isolate)
+                        isolate=not args.reuse_workers)
     finally:
         signal.signal(signal.SIGTERM, old)
     print(res.summary())

@@ -34,9 +34,22 @@ def write_spec(path: Path, scenarios: list[str], methods: list[str], seeds: list
 
 
 def eight_run_spec(path: Path, duration: float = 1.0) -> Path:
-    """2 scenarios x 2 methods x 2 seeds = 8 runs."""
-    return write_spec(path, ["jaywalker_infeasible", "post_overtake"], ["time-scale", "sumo"],
-                      [0, 1], duration)
+    """post_overtake x {time-scale, sumo} x seeds 0-3 = 8 short runs (2 planner starts)."""
+    return write_spec(path, ["post_overtake"], ["time-scale", "sumo"], [0, 1, 2, 3], duration,
+                      '[overrides]\n"planner.starts" = 2\n')
+
+
+def sumo_spec(path: Path, duration: float = 2.0) -> Path:
+    """{jaywalker_infeasible, post_overtake} x sumo x seeds 0-2 = 6 quick runs."""
+    return write_spec(path, ["jaywalker_infeasible", "post_overtake"], ["sumo"], [0, 1, 2],
+                      duration)
+
+
+def expected_ids(spec: Path) -> list[str]:
+    """The run ids of a spec, sorted."""
+    from lexsumo.batch_spec import load_spec
+
+    return sorted(t.run_id for t in load_spec(spec).runs)
 
 
 @functools.lru_cache(maxsize=1)

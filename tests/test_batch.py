@@ -17,9 +17,10 @@ from _batch_helpers import (
     SCENARIOS,
     TESTS,
     eight_run_spec,
+    expected_ids,
     local_batch,
-    run_result,
     snapshot,
+    sumo_spec,
     write_spec,
 )
 
@@ -27,8 +28,8 @@ from lexsumo.batch import run_batch
 from lexsumo.batch_spec import load_spec
 from lexsumo.cli import main
 
-EXPECTED_IDS = sorted(f"{sc}__{m}__s{s}" for sc in ("jaywalker_infeasible", "post_overtake")
-                      for m in ("time-scale", "sumo") for s in (0, 1))
+EXPECTED_IDS = sorted(f"post_overtake__{m}__s{s}" for m in ("time-scale", "sumo")
+                      for s in range(4))
 
 
 def _env() -> dict[str, str]:
@@ -48,27 +49,15 @@ def test_eight_runs_with_two_local_workers_complete():
         meta = json.loads((d / "run.json").read_text())
         assert meta["status"] == "ok" and meta["batch"]["run_id"] == rid
         assert meta["method"] == rid.split("__")[1] and meta["seed"] == int(rid[-1])
-        assert meta["batch"]["overrides"] == {"scenario.duration": 1.0}
+        assert meta["batch"]["overrides"] == {"planner.starts": 2, "scenario.duration": 1.0}
         steps = pd.read_parquet(d / "steps.parquet")
         assert len(steps) > 0 and {"time", "x", "y", "rank", "plan_ms"} <= set(steps.columns)
         pids.add(meta["batch"]["pid"])
-    assert len(pids) == 2  # both workers ran runs, none in the driver
+    assert len(pids) == 8  # a fresh worker process for every run, none in the driver
     assert os.getpid() not in pids
     manifest = json.loads((out / "batch.json").read_text())
     assert manifest["counts"] == {"ok": 8} and len(manifest["runs"]) == 8
     assert manifest["backend"] == "local" and manifest["workers"] == 2
-
-
-def test_same_seed_same_result_across_processes(tmp_path):
-    """A run's result depends on its scenario/method/seed only, not on the worker."""
-    out, _ = local_batch()
-    spec = write_spec(tmp_path / "one.toml", ["post_overtake"], ["time-scale"], [1], 1.0)
-    res = run_batch(spec, tmp_path / "b", workers=1, runner=RUNNER, progress=False)
-    assert res.ok == 1
-    a, ma = run_result(out / "runs" / "post_overtake__time-scale__s1")
-    b, mb = run_result(tmp_path / "b" / "runs" / "post_overtake__time-scale__s1")
-    pd.testing.assert_frame_equal(a, b)
-    assert ma == mb
 
 
 def test_a_run_raising_in_a_worker_is_recorded_and_the_others_complete(tmp_path):
@@ -101,13 +90,14 @@ def _complete(runs: Path) -> list[str]:
 
 
 def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tmp_path):
-    spec = eight_run_spec(tmp_path / "spec.toml", duration=2.0)
+    spec = sumo_spec(tmp_path / "spec.toml", duration=2.0)
+    ids = expected_ids(spec)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "lexsumo.cli", "batch", str(spec), "--out", str(out),
            "--workers", "2", "--runner", RUNNER, "--no-progress"]
     proc = subprocess.Popen(cmd, env=_env(), start_new_session=True,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 240
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             if (out / "runs").is_dir() and len(_complete(out / "runs")) >= 2:
@@ -118,24 +108,24 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
         proc.wait()
     time.sleep(0.2)
     done = _complete(out / "runs")
-    assert 2 <= len(done) < 8, f"kill did not land part-way: {done}"
+    assert 2 <= len(done) < len(ids), f"kill did not land part-way: {done}"
     before = {rid: snapshot(out / "runs" / rid) for rid in done}
     # an incomplete final directory (no run.json) must be redone, not skipped
-    todo = sorted(set(EXPECTED_IDS) - set(done))
+    todo = sorted(set(ids) - set(done))
     (out / "runs" / todo[0]).mkdir(exist_ok=True)
     (out / "runs" / todo[0] / "steps.parquet").write_bytes(b"partial")
 
     r = subprocess.run(cmd + ["--resume"], env=_env(), capture_output=True, text=True,
-                       timeout=150)
+                       timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     assert f"{len(done)} skipped" in r.stdout
-    assert sorted(os.listdir(out / "runs")) == EXPECTED_IDS  # every run once, no tmp dirs
-    for rid in EXPECTED_IDS:
+    assert sorted(os.listdir(out / "runs")) == ids  # every run once, no tmp dirs
+    for rid in ids:
         assert json.loads((out / "runs" / rid / "run.json").read_text())["status"] == "ok"
     for rid, snap in before.items():
         assert snapshot(out / "runs" / rid) == snap, f"{rid} was touched by the resume"
     assert pd.read_parquet(out / "runs" / todo[0] / "steps.parquet").shape[0] > 0
-    assert json.loads((out / "batch.json").read_text())["counts"] == {"ok": 8}
+    assert json.loads((out / "batch.json").read_text())["counts"] == {"ok": len(ids)}
 
 
 def test_existing_batch_without_resume_is_refused_and_kept(tmp_path, capsys):

@@ -48,6 +48,9 @@ def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     env["RAY_USAGE_STATS_ENABLED"] = "0"
+    # keep every address on loopback: Ray otherwise swaps 127.0.0.1 for the node's IP
+    # and its GCS listens on all interfaces
+    env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
     return env
 
 
@@ -86,7 +89,7 @@ def test_ray_batch_gives_the_local_results(ray_cluster, tmp_path):
     r = subprocess.run([sys.executable, "-m", "lexsumo.cli", "batch", str(spec), "--out",
                         str(out), "--backend", "ray", "--address", ray_cluster,
                         "--runner", RUNNER, "--no-progress"],
-                       env=_env(), capture_output=True, text=True, timeout=150)
+                       env=_env(), capture_output=True, text=True, timeout=400)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "8 runs: 8 ok, 0 failed" in r.stdout
     local_ids = sorted(p.name for p in (local_out / "runs").iterdir())
