@@ -27,7 +27,7 @@ __all__ = ["STEP_COLUMNS", "DEFAULT_RULES", "find_run_dirs", "read_meta", "load_
 
 #: steps.parquet columns other than the per-rule violations
 STEP_COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "rank", "plan_ms",
-                "n_agents", "collision", "fallback")
+                "n_agents", "collision", "fallback", "sumo_collision", "route_s", "lat")
 #: the driving rulebook's rules in order (used when a run.json does not list its rules)
 DEFAULT_RULES = ("avoid_collision", "drivable_area", "speed_limit", "lane_centering", "progress")
 META_COLUMNS = ("run_id", "scenario", "method", "seed", "variant")
