@@ -254,14 +254,17 @@ def test_jaywalker_is_scripted_and_perceived(tmp_path: Path) -> None:
                        hook=watch, overrides={"scenario.duration": 6.0})
     assert res["status"] == "ok"
     df = pd.read_parquet(tmp_path / "steps.parquet")
+    jw = load_scenario(INFEASIBLE).jaywalkers[0]
+    y0, y1 = -1.6 + jw.start.lat, -1.6 + jw.target.lat  # E0_1's centre is y = -1.6
     first_t, first_p = seen[0]
-    # appears when the ego's centre is within 18 m of the start (x = 70, lane y=-1.6-1.0)
+    # appears when the ego's centre is within trigger_distance of the start point
     ego_at = df[df["time"] <= first_t + 1e-9].iloc[-1]
-    assert math.hypot(ego_at["x"] - 70.0, ego_at["y"] + 2.6) <= 18.0 + 13.89 * 0.2
-    assert first_p[0] == pytest.approx(70.0) and first_p[1] == pytest.approx(-2.6, abs=0.15)
-    # walks 1.0 m left at 1.4 m/s, then freezes at the lane centre
+    assert math.hypot(ego_at["x"] - jw.start.pos, ego_at["y"] - y0) <= \
+        jw.trigger_distance + 13.89 * 0.2
+    assert first_p[0] == pytest.approx(jw.start.pos) and first_p[1] == pytest.approx(y0, abs=0.15)
+    # walks to the target at its speed, then freezes there
     late = [p for t, p in seen if t > first_t + 1.0]
-    assert late and all(p[1] == pytest.approx(-1.6, abs=1e-6) for p in late)
+    assert late and all(p[1] == pytest.approx(y1, abs=1e-6) for p in late)
     assert df["n_agents"].max() == 1
     # the stand-in drives straight on: lexsumo's footprint check records the hit that
     # SUMO's own check misses (a moved person stays on its sidewalk lane in SUMO)

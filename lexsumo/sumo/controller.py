@@ -196,6 +196,7 @@ class EgoController:
         self._prev: Any = None  # sumo method: (t, state, perceived, collision)
         self._present = False
         self._pending_move = False
+        self._n_ext = 0
 
     # ---------------------------------------------------------------- takeover
     def _ego_present(self) -> bool:
@@ -252,7 +253,9 @@ class EgoController:
         self.takeover_at = t
 
     def _maybe_extend(self) -> None:
-        """Append successor edges while less than EXTEND_AHEAD m of route remain."""
+        """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``): SUMO's router
+        to a main road 300-1500 m away (deterministic choice), else the straightest
+        permitted successor edge."""
         if not self.extend_route or self.route is None:
             return
         if self.route.length - self.route._last_s >= EXTEND_AHEAD:
@@ -260,19 +263,46 @@ class EgoController:
         v = self.sumo.vehicle
         if v.getRoadID(self.ego_id).startswith(":"):
             return  # SUMO refuses a new route on a junction-internal lane: next step
-        added = []
-        while self.route.length - self.route._last_s < EXTEND_AHEAD:
-            nxt = self.net.straightest_next(self.route.edges[-1], self.vclass)
-            if nxt is None:
-                break
-            self.route.extend([nxt])
-            added.append(nxt)
+        added = self._routed_extension()
+        if not added:
+            while self.route.length - self.route._last_s < EXTEND_AHEAD:
+                nxt = self.net.straightest_next(self.route.edges[-1], self.vclass)
+                if nxt is None:
+                    break
+                added.append(nxt)
+                self.route.extend([nxt])
+        else:
+            self.route.extend(added)
         if added:
             idx = v.getRouteIndex(self.ego_id)
             old = list(v.getRoute(self.ego_id))
             v.setRoute(self.ego_id, old[max(idx, 0):] + added)
             assert self.perception is not None
             self.perception.route_changed()
+
+    def _routed_extension(self) -> list[str]:
+        assert self.route is not None
+        last = self.route.edges[-1]
+        end = self.route.xy[-1]
+        cands = [(e, p) for e, p in self.net.main_roads(self.vclass)
+                 if 300.0 <= float(np.hypot(*(p - end))) <= 1500.0 and e != last]
+        if not cands:
+            return []
+        start = self._n_ext % len(cands)
+        self._n_ext += 1
+        for e, _ in (cands[start:] + cands[:start])[:10]:
+            try:
+                edges = list(self.sumo.simulation.findRoute(last, e, vType="",
+                                                            routingMode=0).edges)
+            except Exception:  # noqa: BLE001 - unreachable target
+                continue
+            if len(edges) >= 2 and edges[0] == last:
+                try:
+                    self.net.check_route(edges)
+                except ValueError:
+                    continue
+                return edges[1:]
+        return []
 
     # -------------------------------------------------------------------- step
     def step(self) -> dict | None:

@@ -208,6 +208,24 @@ class NetworkGeometry:
             raise ValueError(f"edge {edge!r} has no lane for vClass {vclass!r}")
         return ok[min(max(k, 0), len(ok) - 1)]
 
+    def main_roads(self, vclass: str = "passenger", min_speed: float = 13.0,
+                   min_length: float = 50.0) -> list[tuple[str, np.ndarray]]:
+        """Normal edges usable by vclass with speed >= min_speed m/s and length >= min_length
+        m, with their end point ``(2,)``, sorted by id (route-extension targets)."""
+        cache = self.__dict__.setdefault("_main_cache", {})
+        key = (vclass, min_speed, min_length)
+        if key in cache:
+            return cache[key]
+        out = []
+        for e, lanes in sorted(self.edge_lanes.items()):
+            if e.startswith(":") or not lanes:
+                continue
+            ln = [self.lanes[i] for i in lanes if vclass in self.lanes[i].allowed]
+            if ln and ln[0].speed >= min_speed and ln[0].length >= min_length:
+                out.append((e, ln[0].shape[-1].copy()))
+        cache[key] = out
+        return out
+
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""
         best, best_turn = None, math.inf

@@ -46,7 +46,9 @@ MASS_BY_VCLASS = {
 }
 DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
-LANE_BACK_FRAC = 0.25  # lane windows start this fraction of the radius behind the ego
+LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
+LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
+# the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
 
 
 def yaw_from_angle(angle_deg: float) -> float:
@@ -146,7 +148,7 @@ class Perception:
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
              "ids": []}
-        back, fwd = LANE_BACK_FRAC * self.radius, self.radius
+        back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
             s_c, _ = project(lane.shape, lane.s, xy)
