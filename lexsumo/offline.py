@@ -76,7 +76,7 @@ def pedestrian(x: float, y: float) -> dict:
             "width": 0.6, "mass": 75.0, "kind": KIND_PEDESTRIAN}
 
 
-JAYWALKER_X = 18.0  # m ahead of the ego's centre at t = 0
+JAYWALKER_X = 15.0  # m ahead of the ego's centre at t = 0
 JAYWALKER_Y = -0.5  # m: stepped in from the right kerb, frozen right of the lane centre
 
 CASES: dict[str, CaseStudy] = {

@@ -42,6 +42,13 @@ from lexsumo.rules.driving import PAPER_RULES
 from lexsumo.scene import Scene
 from lexsumo.solvers import METHODS, make_solver
 
+# Real-time budgets per method (solver options; the configuration overrides them):
+# Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 4: 14 λ values to 1e8).
+METHOD_OPTIONS: dict[str, dict[str, Any]] = {
+    "central-path": {"max_iter": 400, "inner_max": 25},
+    "dws": {"max_iter": 150},
+    "weighted-sum": {"max_iter": 150},
+}
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
 
@@ -56,7 +63,7 @@ class PlannerConfig:
 
     ``rules``: list of ``{"name": ..., **params}`` in rulebook order (most important
     first); ``rule_modules``: modules imported first (they register user rules);
-    ``lambda0``, ``rho``, ``max_iter``: None = the core's default for the method;
+    ``lambda0``, ``rho``, ``max_iter``: None = ``METHOD_OPTIONS`` / the core's default;
     ``solver_options``: further options of ``lexsumo.make_solver``; ``substeps``: rule
     samples per input step; ``lane_points``: each lane is cut to the stretch the ego can
     reach over the horizon and resampled to this many points (``window_lanes``) before
@@ -66,7 +73,7 @@ class PlannerConfig:
     method: str = "time-scale"
     horizon: float = 1.5
     dt: float = 0.5
-    starts: int = 8
+    starts: int = 4
     seed: int = 0
     lambda0: float | None = None
     rho: float | None = None
@@ -75,7 +82,7 @@ class PlannerConfig:
     rule_modules: tuple[str, ...] = ()
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     warm_start: bool = False
-    substeps: int = 2
+    substeps: int = 5
     lane_points: int = 9
     solver_options: dict[str, Any] = field(default_factory=dict)
 
@@ -225,10 +232,10 @@ class Planner:
             return lambda u, scene: fn(self._shared_traj(u, scene), self._times, scene)
 
         self.rulebook = Rulebook([Rule(n, make(f)) for n, f in zip(names, self._fns, strict=True)])
-        opts = dict(cfg.solver_options)
+        opts = {**METHOD_OPTIONS.get(cfg.method, {}), **cfg.solver_options}
         for key, opt in (("lambda0", "lam0"), ("rho", "rho"), ("max_iter", "max_iter")):
             if getattr(cfg, key) is not None and cfg.method not in ("preemptive",):
-                opts.setdefault(opt, getattr(cfg, key))
+                opts[opt] = getattr(cfg, key)
         self.solver = make_solver(self.rulebook, cfg.method, 2 * T, starts=cfg.starts, **opts)
         self.lo, self.hi = input_bounds(T, cfg.vehicle)
         self._rollout = jax.jit(lambda u, v0: rollout_fine(

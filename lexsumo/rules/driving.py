@@ -128,7 +128,7 @@ def speed_limit(tolerance: float = 0.0) -> RuleFn:
 
     def fn(states: Any, times: Any, scene: Any) -> Any:
         _, idx = _nearest_lane(states, scene)
-        excess = jnp.maximum(0.0, states[:, 3] - scene.lane_speed[idx] - tol)
+        excess = jnp.maximum(0.0, states[:, 3] - jnp.asarray(scene.lane_speed)[idx] - tol)
         return jnp.sum(excess * excess)
 
     return fn
