@@ -21,7 +21,7 @@ Options (defaults; see ``OPTIONS`` per method): lam0 = 1, rho (time-scale 1.5,
 central-path 4), lam_max = 1e8, k = 1, k_max = 10, inner_max = 50, max_iter
 (time-scale 100, central-path 2000, weighted-sum/dws 300), gtol = 1e-6, xtol = 1e-9,
 step0 = 1, step_max = 1e3, step_rule = "bb", grow = 2, beta = 0.5, c1 = 1e-4, max_ls
-(8 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
+(4 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
 (dws), tol = RANK_TOL (multi-start selection), start_scale = 1, history = False.
 
 Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds) and starts
@@ -64,7 +64,7 @@ OPTIONS = {
     "preemptive": ("tol_abs", "tol_rel", "maxiter", "start_scale", "tol", "history"),
 }
 DEFAULTS = {
-    "time-scale": {"rho": 1.5, "max_iter": 100, "max_ls": 8, "schedule": "geometric"},
+    "time-scale": {"rho": 1.5, "max_iter": 100, "max_ls": 4, "schedule": "geometric"},
     "central-path": {"rho": 4.0, "max_iter": 2000, "inner_max": 50},
     "weighted-sum": {"max_iter": 300},
     "dws": {"max_iter": 300},
