@@ -494,12 +494,23 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
     return result
 
 
+AUTO_CLEARANCE = 15.0  # m: `--ego auto` skips cars departing next to another vehicle
+
+
 def _pick_auto(sumo: Any) -> str:
-    """A passenger car (vClass passenger, length <= 6 m) among the vehicles just departed."""
+    """A passenger car (vClass passenger, length <= 6 m) among the vehicles just departed,
+    with no other vehicle within AUTO_CLEARANCE m on its edge (a car inserted beside
+    another would start the run inside a near-collision)."""
     for vid in sorted(sumo.simulation.getDepartedIDList()):
         try:
-            if (sumo.vehicle.getVehicleClass(vid) == "passenger"
-                    and sumo.vehicle.getLength(vid) <= 6.0):
+            if (sumo.vehicle.getVehicleClass(vid) != "passenger"
+                    or sumo.vehicle.getLength(vid) > 6.0):
+                continue
+            x, y = sumo.vehicle.getPosition(vid)
+            others = [o for o in sumo.edge.getLastStepVehicleIDs(sumo.vehicle.getRoadID(vid))
+                      if o != vid]
+            if all(math.dist((x, y), sumo.vehicle.getPosition(o)) > AUTO_CLEARANCE
+                   for o in others):
                 return vid
         except Exception:  # noqa: BLE001 - vanished within the step
             continue

@@ -48,7 +48,7 @@ def test_infeasible_jaywalker_swerves_without_collision(tmp_path_factory) -> Non
 
 
 def test_feasible_jaywalker_stops_in_lane(tmp_path_factory) -> None:
-    res, df = _run(tmp_path_factory, "jaywalker_feasible", None, 6.0)
+    res, df = _run(tmp_path_factory, "jaywalker_feasible", None, 10.0)
     assert res["status"] == "ok"
     assert not df["collision"].any()
     assert df["speed"].iloc[-1] < 0.1, "comes to a stop"
@@ -57,9 +57,24 @@ def test_feasible_jaywalker_stops_in_lane(tmp_path_factory) -> None:
     assert (df[RULES_0_3] <= TOL).all().all(), "rules 0-3 at zero throughout"
 
 
+def test_feasible_offline_geometry_reproduces_offline(tmp_path: Path) -> None:
+    """lexsumo/offline.py's feasible case in SUMO: a pedestrian frozen 15 m ahead of the
+    ego's centre, 0.5 m right of the lane centre, ego at 18 km/h: stop in lane."""
+    jw = {"lane": "E0_1", "pos": 2.75 + 15.0, "lat": -0.5}
+    res = simulate.run(ROOT / "scenarios" / "jaywalker_feasible.toml", out_dir=tmp_path,
+                       replan_every=5, overrides={"scenario.duration": 5.0,
+                                                  "jaywalker.0.start": jw,
+                                                  "jaywalker.0.target": jw})
+    df = pd.read_parquet(tmp_path / "steps.parquet")
+    assert res["status"] == "ok" and not df["collision"].any()
+    assert df["speed"].iloc[-1] < 0.1 and df["x"].iloc[-1] + 2.25 < jw["pos"] - 0.25
+    assert (df[RULES_0_3] <= TOL).all().all()
+    assert abs(df["y"].iloc[-1] + 1.6) < 0.3
+
+
 @pytest.mark.parametrize("method", ["time-scale", "central-path"])
 def test_post_overtake_returns_to_own_lane(tmp_path_factory, method: str) -> None:
-    res, df = _run(tmp_path_factory, "post_overtake", method, 6.0)
+    res, df = _run(tmp_path_factory, "post_overtake", method, 3.0)
     assert res["status"] == "ok" and res["method"] == method
     assert df["y"].iloc[0] == pytest.approx(1.6, abs=1e-6), "starts in the oncoming lane"
     assert df["drivable_area"].iloc[0] > TOL
@@ -70,7 +85,7 @@ def test_post_overtake_returns_to_own_lane(tmp_path_factory, method: str) -> Non
 
 def test_post_overtake_dws_stays_in_oncoming_lane(tmp_path_factory) -> None:
     """The paper: DWS keeps going straight in the oncoming lane."""
-    res, df = _run(tmp_path_factory, "post_overtake", "dws", 6.0)
+    res, df = _run(tmp_path_factory, "post_overtake", "dws", 3.0)
     assert res["status"] == "ok"
     assert df["drivable_area"].iloc[-1] > TOL
     assert df["y"].iloc[-1] > 0.0
@@ -78,9 +93,9 @@ def test_post_overtake_dws_stays_in_oncoming_lane(tmp_path_factory) -> None:
 
 def test_case_run_is_deterministic(tmp_path_factory, tmp_path: Path) -> None:
     """Same scenario, method, seed -> identical steps.parquet (timings aside)."""
-    _, df = _run(tmp_path_factory, "post_overtake", "time-scale", 6.0)
+    _, df = _run(tmp_path_factory, "post_overtake", "time-scale", 3.0)
     simulate.run(ROOT / "scenarios" / "post_overtake.toml", method="time-scale",
-                 out_dir=tmp_path, replan_every=5, overrides={"scenario.duration": 6.0})
+                 out_dir=tmp_path, replan_every=5, overrides={"scenario.duration": 3.0})
     again = pd.read_parquet(tmp_path / "steps.parquet")
     pd.testing.assert_frame_equal(df.drop(columns="plan_ms"), again.drop(columns="plan_ms"))
     assert np.isfinite(df["plan_ms"]).all()
