@@ -19,15 +19,16 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# (scenario, method, replan_every, duration s, quick?)
+# (scenario, method, replan_every, duration s, duration s with --quick or None: skipped)
+# durations count from the scenario's begin (the arterial's ego departs at 20 s)
 CASES = [
-    ("jaywalker_infeasible", "time-scale", 1, 12.0, True),
-    ("jaywalker_infeasible", "time-scale", 5, 12.0, True),
-    ("jaywalker_infeasible", "sumo", 1, 12.0, True),
-    ("jaywalker_feasible", "central-path", 5, 10.0, False),
-    ("post_overtake", "dws", 5, 10.0, False),
-    ("arterial_traffic", "time-scale", 5, 60.0, False),
-    ("arterial_traffic", "sumo", 1, 60.0, True),
+    ("jaywalker_infeasible", "time-scale", 1, 12.0, 6.0),
+    ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0),
+    ("jaywalker_infeasible", "sumo", 1, 12.0, 6.0),
+    ("jaywalker_feasible", "central-path", 5, 10.0, None),
+    ("post_overtake", "dws", 5, 10.0, None),
+    ("arterial_traffic", "time-scale", 5, 80.0, 30.0),
+    ("arterial_traffic", "sumo", 1, 80.0, 30.0),
 ]
 
 
@@ -38,7 +39,7 @@ def measure(scenario: str, method: str, replan_every: int, duration: float,
 
     path = ROOT / "scenarios" / f"{scenario}.toml"
     simulate.run(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
-                 overrides={"scenario.duration": min(duration, 1.5)})
+                 overrides={"scenario.duration": duration})
     res = simulate.run(path, method=method, out_dir=out / "run", replan_every=replan_every,
                        overrides={"scenario.duration": duration})
     s = res["summary"]
@@ -56,10 +57,10 @@ def main(args: argparse.Namespace) -> int:
     quick = bool(getattr(args, "quick", False))
     rows = []
     with tempfile.TemporaryDirectory(prefix="lexsumo-bench-sim-") as tmp:
-        for i, (scn, method, k, dur, in_quick) in enumerate(CASES):
-            if quick and not in_quick:
+        for i, (scn, method, k, dur, dur_quick) in enumerate(CASES):
+            if quick and dur_quick is None:
                 continue
-            d = min(dur, 4.0) if quick else dur
+            d = dur_quick if quick else dur
             rows.append(measure(scn, method, k, d, Path(tmp) / str(i)))
             r = rows[-1]
             print(f"{r['scenario']:22s} {r['method']:12s} k={r['replan_every']} "
