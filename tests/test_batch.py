@@ -38,28 +38,6 @@ def _env() -> dict[str, str]:
     return env
 
 
-def test_eight_runs_with_two_local_workers_complete():
-    out, res = local_batch()
-    assert (res.total, res.ok, res.failed, res.skipped) == (8, 8, 0, 0), res.summary()
-    assert sorted(p.name for p in (out / "runs").iterdir()) == EXPECTED_IDS
-    pids = set()
-    for rid in EXPECTED_IDS:
-        d = out / "runs" / rid
-        assert {"steps.parquet", "run.json"} <= {p.name for p in d.iterdir()}
-        meta = json.loads((d / "run.json").read_text())
-        assert meta["status"] == "ok" and meta["batch"]["run_id"] == rid
-        assert meta["method"] == rid.split("__")[1] and meta["seed"] == int(rid[-1])
-        assert meta["batch"]["overrides"] == {"planner.starts": 2, "scenario.duration": 1.0}
-        steps = pd.read_parquet(d / "steps.parquet")
-        assert len(steps) > 0 and {"time", "x", "y", "rank", "plan_ms"} <= set(steps.columns)
-        pids.add(meta["batch"]["pid"])
-    assert len(pids) == 8  # a fresh worker process for every run, none in the driver
-    assert os.getpid() not in pids
-    manifest = json.loads((out / "batch.json").read_text())
-    assert manifest["counts"] == {"ok": 8} and len(manifest["runs"]) == 8
-    assert manifest["backend"] == "local" and manifest["workers"] == 2
-
-
 def test_a_run_raising_in_a_worker_is_recorded_and_the_others_complete(tmp_path):
     spec = write_spec(tmp_path / "s.toml", ["post_overtake"], ["sumo"], [0, 1, 2], 1.0)
     res = run_batch(spec, tmp_path / "out", workers=2, runner="_batch_helpers:failing_run",
@@ -128,16 +106,6 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
     assert json.loads((out / "batch.json").read_text())["counts"] == {"ok": len(ids)}
 
 
-def test_existing_batch_without_resume_is_refused_and_kept(tmp_path, capsys):
-    out, _ = local_batch()
-    before = snapshot(out / "runs" / EXPECTED_IDS[0])
-    spec = eight_run_spec(tmp_path / "spec.toml")
-    assert main(["batch", str(spec), "--out", str(out), "--runner", RUNNER]) == 2
-    err = capsys.readouterr().err.strip()
-    assert "already holds a batch" in err and "--resume" in err and "\n" not in err
-    assert snapshot(out / "runs" / EXPECTED_IDS[0]) == before
-
-
 SC = SCENARIOS / "post_overtake.toml"
 
 
@@ -188,3 +156,37 @@ def test_spec_expansion_grid_and_stable_ids(tmp_path):
     assert t.variant == "scenario.step_length=0.1" and t.run_id.split("__")[-1][0] == "g"
     assert load_spec(SCENARIOS / "batch_traffic.toml").runs.__len__() == 6 * 4 * 20
     assert len(load_spec(SCENARIOS / "batch_smoke.toml").runs) == 8
+
+
+# The local 8-run batch runs last in this file, so that tests/test_ray_batch.py compares it
+# with the Ray batch right after (the code base must not change between the two).
+def test_eight_runs_with_two_local_workers_complete():
+    out, res = local_batch()
+    assert (res.total, res.ok, res.failed, res.skipped) == (8, 8, 0, 0), res.summary()
+    assert sorted(p.name for p in (out / "runs").iterdir()) == EXPECTED_IDS
+    pids = set()
+    for rid in EXPECTED_IDS:
+        d = out / "runs" / rid
+        assert {"steps.parquet", "run.json"} <= {p.name for p in d.iterdir()}
+        meta = json.loads((d / "run.json").read_text())
+        assert meta["status"] == "ok" and meta["batch"]["run_id"] == rid
+        assert meta["method"] == rid.split("__")[1] and meta["seed"] == int(rid[-1])
+        assert meta["batch"]["overrides"] == {"planner.starts": 2, "scenario.duration": 1.0}
+        steps = pd.read_parquet(d / "steps.parquet")
+        assert len(steps) > 0 and {"time", "x", "y", "rank", "plan_ms"} <= set(steps.columns)
+        pids.add(meta["batch"]["pid"])
+    assert len(pids) == 8  # a fresh worker process for every run, none in the driver
+    assert os.getpid() not in pids
+    manifest = json.loads((out / "batch.json").read_text())
+    assert manifest["counts"] == {"ok": 8} and len(manifest["runs"]) == 8
+    assert manifest["backend"] == "local" and manifest["workers"] == 2
+
+
+def test_existing_batch_without_resume_is_refused_and_kept(tmp_path, capsys):
+    out, _ = local_batch()
+    before = snapshot(out / "runs" / EXPECTED_IDS[0])
+    spec = eight_run_spec(tmp_path / "spec.toml")
+    assert main(["batch", str(spec), "--out", str(out), "--runner", RUNNER]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "already holds a batch" in err and "--resume" in err and "\n" not in err
+    assert snapshot(out / "runs" / EXPECTED_IDS[0]) == before
