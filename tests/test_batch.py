@@ -71,7 +71,7 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
     spec = sumo_spec(tmp_path / "spec.toml", duration=2.0)
     ids = expected_ids(spec)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "lexsumo.cli", "batch", str(spec), "--out", str(out),
+    cmd = [str(Path(sys.executable).parent / "lexsumo"), "batch", str(spec), "--out", str(out),
            "--workers", "2", "--runner", RUNNER, "--no-progress"]
     proc = subprocess.Popen(cmd, env=_env(), start_new_session=True,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)

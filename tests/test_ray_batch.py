@@ -7,6 +7,7 @@ every Ray instance of the machine's user.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -70,14 +71,10 @@ def ray_cluster():
         yield f"127.0.0.1:{port}"
     finally:
         proc.send_signal(signal.SIGTERM)  # ray start --block then stops its processes
-        try:
+        with contextlib.suppress(subprocess.TimeoutExpired):
             proc.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            pass
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGKILL)  # anything of ours left in the group
-        except ProcessLookupError:
-            pass
         proc.wait()
 
 
