@@ -253,55 +253,67 @@ class EgoController:
         self.takeover_at = t
 
     def _maybe_extend(self) -> None:
-        """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``): SUMO's router
-        to a main road 300-1500 m away (deterministic choice), else the straightest
-        permitted successor edge."""
+        """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``).
+
+        SUMO's router (``simulation.findRoute``) from the ego's current edge to a main
+        road 300-1500 m ahead (deterministic rotation over the candidates) replaces the
+        route's tail, so a demand route that ends at the network's fringe is diverted
+        before its dead end; failing that, the straightest permitted successor edges are
+        appended. The route up to the current edge is kept, so ``route_s`` continues."""
         if not self.extend_route or self.route is None:
             return
         if self.route.length - self.route._last_s >= EXTEND_AHEAD:
             return
         v = self.sumo.vehicle
-        if v.getRoadID(self.ego_id).startswith(":"):
+        cur = v.getRoadID(self.ego_id)
+        if cur.startswith(":") or cur not in self.route.edges:
             return  # SUMO refuses a new route on a junction-internal lane: next step
-        added = self._routed_extension()
-        if not added:
-            while self.route.length - self.route._last_s < EXTEND_AHEAD:
-                nxt = self.net.straightest_next(self.route.edges[-1], self.vclass)
-                if nxt is None:
-                    break
-                added.append(nxt)
-                self.route.extend([nxt])
+        k = len(self.route.edges) - 1 - self.route.edges[::-1].index(cur)
+        tail = self._routed_tail(cur)
+        if tail:
+            edges = self.route.edges[:k] + tail
         else:
-            self.route.extend(added)
-        if added:
-            idx = v.getRouteIndex(self.ego_id)
-            old = list(v.getRoute(self.ego_id))
-            v.setRoute(self.ego_id, old[max(idx, 0):] + added)
-            assert self.perception is not None
-            self.perception.route_changed()
+            edges = list(self.route.edges)
+            while True:
+                nxt = self.net.straightest_next(edges[-1], self.vclass)
+                if nxt is None or len(edges) - k > 50:
+                    break
+                edges.append(nxt)
+                probe = RoutePath(self.net, edges, self.route.lane_k, self.vclass)
+                if probe.length - self.route._last_s >= EXTEND_AHEAD:
+                    break
+        if edges == self.route.edges:
+            return
+        v.setRoute(self.ego_id, edges[k:])
+        self.route = RoutePath(self.net, edges, self.route.lane_k, self.vclass,
+                               last_s=self.route._last_s)
+        assert self.perception is not None
+        self.perception.route = self.route
+        self.perception.route_changed()
 
-    def _routed_extension(self) -> list[str]:
-        assert self.route is not None
-        last = self.route.edges[-1]
-        end = self.route.xy[-1]
-        cands = [(e, p) for e, p in self.net.main_roads(self.vclass)
-                 if 300.0 <= float(np.hypot(*(p - end))) <= 1500.0 and e != last]
+    def _routed_tail(self, cur: str) -> list[str]:
+        """Edges from ``cur`` to a main road ahead, by SUMO's router ([] if none)."""
+        assert self.state is not None
+        p = np.array([self.state.x, self.state.y])
+        h = np.array([math.cos(self.state.yaw), math.sin(self.state.yaw)])
+        cands = [e for e, q in self.net.main_roads(self.vclass)
+                 if 300.0 <= float(np.hypot(*(q - p))) <= 1500.0
+                 and float(np.dot(q - p, h)) > 0.0 and e != cur]
         if not cands:
             return []
         start = self._n_ext % len(cands)
         self._n_ext += 1
-        for e, _ in (cands[start:] + cands[:start])[:10]:
+        for e in (cands[start:] + cands[:start])[:10]:
             try:
-                edges = list(self.sumo.simulation.findRoute(last, e, vType="",
-                                                            routingMode=0).edges)
+                edges = list(self.sumo.simulation.findRoute(cur, e).edges)
             except Exception:  # noqa: BLE001 - unreachable target
                 continue
-            if len(edges) >= 2 and edges[0] == last:
+            if len(edges) >= 2 and edges[0] == cur:
                 try:
                     self.net.check_route(edges)
                 except ValueError:
                     continue
-                return edges[1:]
+                return edges
         return []
 
     # -------------------------------------------------------------------- step
