@@ -259,3 +259,52 @@ def test_demand_runs_in_sumo_without_teleports_or_collisions(name, tmp_path):
     b = _run_sumo(name, 2, tmp_path)
     keys = ("vehicles", "vehicleTripStatistics")
     assert [a[k] for k in keys] != [b[k] for k in keys]
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize(("name", "route"), [("straight", "E0 E1 E2 E3"), ("rural", "R0 R1 R2")])
+def test_sumo_overtakes_through_the_opposite_lane(name, route, tmp_path):
+    """SUMO's own driver passes a slow car via the oncoming lane: the opposites work."""
+    rou = tmp_path / "overtake.rou.xml"
+    rou.write_text(
+        f"""<routes>
+    <vType id="slow" vClass="passenger" maxSpeed="4" length="4.5"/>
+    <vType id="fast" vClass="passenger" length="4.5" sigma="0"/>
+    <route id="r" edges="{route}"/>
+    <vehicle id="slow" type="slow" route="r" depart="0" departLane="1" departPos="60"
+             departSpeed="max"/>
+    <vehicle id="fast" type="fast" route="r" depart="0" departLane="1" departPos="5"
+             departSpeed="max"/>
+</routes>"""
+    )
+    fcd = tmp_path / "fcd.xml"
+    proc = subprocess.run(
+        [
+            netbuild.wheel_binary("sumo"),
+            "-n",
+            str(NETWORKS / name / f"{name}.net.xml"),
+            "-r",
+            str(rou),
+            "--end",
+            "60",
+            "--no-step-log",
+            "--fcd-output",
+            str(fcd),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 0 and "Warning" not in proc.stderr, proc.stderr
+    lanes, passed = set(), False
+    for _, el in ET.iterparse(fcd):
+        if el.tag == "timestep":
+            d = {v.get("id"): v for v in el}
+            if "fast" in d:
+                lanes.add(d["fast"].get("lane"))
+                if "slow" in d and d["fast"].get("lane") == d["slow"].get("lane"):
+                    passed |= float(d["fast"].get("pos")) > float(d["slow"].get("pos"))
+            el.clear()
+    oncoming = {f"-{e}_1" for e in route.split()}
+    assert lanes & oncoming, sorted(lanes)  # drove on the oncoming lane
+    assert passed, "the fast car ends up ahead of the slow one"
