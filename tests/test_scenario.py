@@ -376,3 +376,12 @@ def test_shipped_planner_tables_are_valid_planner_configs():
     for path in SCENARIOS:
         cfg = PlannerConfig.from_dict(load_scenario(path).planner)
         assert cfg.method == "time-scale", path.name
+
+
+def test_replace_is_a_shallow_programmatic_copy(tmp_path):
+    from lexsumo.scenario import replace
+
+    sc = load_scenario(_write(tmp_path, GOOD))
+    new = replace(sc, duration=9.0, jaywalkers=[])
+    assert (new.duration, new.jaywalkers, new.ego) == (9.0, [], sc.ego)
+    assert sc.duration == 5.0 and len(sc.jaywalkers) == 1
