@@ -45,6 +45,7 @@ KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exac
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
 OFF_ROUTE_LAT = 30.0  # m from the route centreline: the ego has left its route (a fault)
 EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
+MAX_ROUTE_TURN = 2.2  # rad, sharper turns (U-turns) are not accepted in route extensions
 COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
 STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line
 STOP_WALL_WIDTH = 3.0  # m
@@ -256,7 +257,7 @@ class EgoController:
         """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``).
 
         SUMO's router (``simulation.findRoute``) from the ego's current edge to a main
-        road 300-1500 m ahead (deterministic rotation over the candidates) replaces the
+        road 200-2000 m ahead, nearest the network's centre first, without U-turns, replaces the
         route's tail, so a demand route that ends at the network's fringe is diverted
         before its dead end; failing that, the straightest permitted successor edges are
         appended. The route up to the current edge is kept, so ``route_s`` continues."""
@@ -296,14 +297,17 @@ class EgoController:
         assert self.state is not None
         p = np.array([self.state.x, self.state.y])
         h = np.array([math.cos(self.state.yaw), math.sin(self.state.yaw)])
-        cands = [e for e, q in self.net.main_roads(self.vclass)
-                 if 300.0 <= float(np.hypot(*(q - p))) <= 1500.0
+        centre = self.net.seg[:, :2].mean(axis=0) if len(self.net.seg) else p
+        cands = [(float(np.hypot(*(q - centre))), e) for e, q in self.net.main_roads(self.vclass)
+                 if 200.0 <= float(np.hypot(*(q - p))) <= 2000.0
                  and float(np.dot(q - p, h)) > 0.0 and e != cur]
+        # targets near the network's centre first: routes there stay inside the network
+        cands = [e for _, e in sorted(cands)]
         if not cands:
             return []
-        start = self._n_ext % len(cands)
+        start = self._n_ext % min(len(cands), 3)
         self._n_ext += 1
-        for e in (cands[start:] + cands[:start])[:10]:
+        for e in (cands[start:] + cands[:start])[:40]:
             try:
                 edges = list(self.sumo.simulation.findRoute(cur, e).edges)
             except Exception:  # noqa: BLE001 - unreachable target
@@ -313,6 +317,9 @@ class EgoController:
                     self.net.check_route(edges)
                 except ValueError:
                     continue
+                if max(self.net.turn(a, b) for a, b in zip(edges[:-1], edges[1:],
+                                                         strict=False)) > MAX_ROUTE_TURN:
+                    continue  # no U-turns: the ego cannot turn on the spot
                 return edges
         return []
 

@@ -226,6 +226,14 @@ class NetworkGeometry:
         cache[key] = out
         return out
 
+    def turn(self, a: str, b: str) -> float:
+        """Absolute heading change (rad) from the end of edge ``a`` to the start of ``b``."""
+        s0 = self.lanes[self.edge_lanes[a][0]].shape
+        s1 = self.lanes[self.edge_lanes[b][0]].shape
+        h0 = math.atan2(s0[-1, 1] - s0[-2, 1], s0[-1, 0] - s0[-2, 0])
+        h1 = math.atan2(s1[1, 1] - s1[0, 1], s1[1, 0] - s1[0, 0])
+        return abs((h1 - h0 + math.pi) % (2 * math.pi) - math.pi)
+
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""
         best, best_turn = None, math.inf
