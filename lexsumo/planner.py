@@ -43,9 +43,9 @@ from lexsumo.scene import Scene
 from lexsumo.solvers import METHODS, make_solver
 
 # Real-time budgets per method (solver options; the configuration overrides them):
-# Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 4: 14 λ values to 1e8).
+# Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 10: 9 λ values to 1e8).
 METHOD_OPTIONS: dict[str, dict[str, Any]] = {
-    "central-path": {"max_iter": 400, "inner_max": 25},
+    "central-path": {"max_iter": 200, "inner_max": 20, "rho": 10.0},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }
@@ -73,7 +73,7 @@ class PlannerConfig:
     method: str = "time-scale"
     horizon: float = 1.5
     dt: float = 0.5
-    starts: int = 4
+    starts: int = 8
     seed: int = 0
     lambda0: float | None = None
     rho: float | None = None
