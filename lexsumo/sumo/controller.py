@@ -45,7 +45,9 @@ KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exac
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
 OFF_ROUTE_LAT = 30.0  # m from the route centreline: the ego has left its route (a fault)
 EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
-MAX_ROUTE_TURN = 2.2  # rad, sharper turns (U-turns) are not accepted in route extensions
+MAX_ROUTE_TURN = 1.2  # rad: sharper turns (and U-turns) are not taken by route extensions;
+# OSM junction turns are tighter than the bicycle's ~5 m turning radius and the Scene
+# has no junction area, so the min-rank decision there is to stop (see docs/SUMO.md)
 COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
 STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line
 STOP_WALL_WIDTH = 3.0  # m
