@@ -198,3 +198,32 @@ def closed_loop(planner: Any, case: CaseStudy | str, duration: float | None = No
         plan_violations=np.asarray(pv, float), executed=np.asarray(ex, float),
         rule_names=names, plans_u=np.asarray(us, float), scenes=scenes,
         fine_states=np.asarray(fine, float))
+
+
+_DENSE_EVAL: dict[int, Any] = {}
+
+
+def dense_min_rank(planner: Any, scene: Scene, n: int = 5) -> int:
+    """Reference for the paper's minimum rank (the best achievable rank: largest index of
+    the first violated rule) by exhaustive search over an ``n x n`` grid of ``(a, δ)`` per
+    input step (``n^(2T)`` decisions, evaluated in 16 vmapped chunks)."""
+    import itertools
+
+    import jax
+
+    from lexsumo.rulebook import rank_of_levels
+
+    vp, T = planner.config.vehicle, planner.config.steps
+    per_step = list(itertools.product(np.linspace(vp.a_min, vp.a_max, n),
+                                      np.linspace(-vp.delta_max, vp.delta_max, n)))
+    grid = np.array([np.concatenate(c) for c in itertools.product(per_step, repeat=T)])
+    rb = planner.rulebook
+    key = id(planner)
+    if key not in _DENSE_EVAL:
+        _DENSE_EVAL[key] = jax.jit(jax.vmap(lambda u, d: rb.eval_jax(u, d), in_axes=(0, None)))
+    local = planner._local(scene)
+    best = 0
+    for chunk in np.array_split(grid, 16):
+        v = np.asarray(_DENSE_EVAL[key](chunk, local))
+        best = max(best, int(np.max(rank_of_levels(rb.level_violations(v)))))
+    return best

@@ -4,15 +4,13 @@ inputs for the minimum rank at every step."""
 
 from __future__ import annotations
 
-import itertools
-
-import jax
 import numpy as np
 import pytest
 
-from lexsumo.offline import JAYWALKER_X, closed_loop, get_case, perceive
+from lexsumo.offline import JAYWALKER_X, closed_loop, dense_min_rank, get_case, perceive
 from lexsumo.planner import Planner, PlannerConfig
-from lexsumo.rulebook import RANK_TOL, rank_of_levels
+from lexsumo.rulebook import RANK_TOL
+from lexsumo.scalarise import dws_reward
 
 W = get_case("jaywalker-infeasible").lane_width
 DURATION = {"jaywalker-infeasible": 6.0, "jaywalker-feasible": 4.0, "post-overtake": 4.0}
@@ -33,27 +31,8 @@ def _loop(method: str, case: str):
     return _LOOPS[key]
 
 
-_GRID = None
-
-
 def _dense_min_rank(planner: Planner, scene) -> int:
-    """The paper's minimum rank (the best achievable: the largest index of the first
-    violated rule) over a 5 x 5 grid of (a, δ) per input step, 25^3 decisions."""
-    global _GRID
-    vp = planner.config.vehicle
-    if _GRID is None:
-        per_step = list(itertools.product(np.linspace(vp.a_min, vp.a_max, 5),
-                                          np.linspace(-vp.delta_max, vp.delta_max, 5)))
-        _GRID = np.array([np.concatenate(c) for c in itertools.product(per_step, repeat=3)])
-    rb = planner.rulebook
-    ev = planner.__dict__.setdefault(
-        "_dense_eval", jax.jit(jax.vmap(lambda u, d: rb.eval_jax(u, d), in_axes=(0, None))))
-    local = planner._local(scene)
-    best = 0
-    for chunk in np.array_split(_GRID, 16):
-        v = np.asarray(ev(chunk, local))
-        best = max(best, int(np.max(rank_of_levels(rb.level_violations(v)))))
-    return best
+    return dense_min_rank(planner, scene, 5)
 
 
 @pytest.mark.parametrize("method", ["time-scale", "central-path"])
@@ -104,3 +83,21 @@ def test_post_overtake_returns_to_the_matching_lane(method: str) -> None:
     p = _planner(method)
     for k in (0, 1):
         assert r.ranks[k] >= _dense_min_rank(p, r.scenes[k])
+
+
+def test_dws_returns_here_because_the_linear_robustness_term_outweighs_one_step() -> None:
+    """The paper's DWS goes straight post-overtake (one rule fewer violated). Our DWS
+    returns: with violations in m² (drivable_area ≈ 230 going straight vs ≈ 27 returning)
+    the linear term ρ_i / N dominates the step terms. With violations 10x smaller the
+    step count decides and DWS prefers straight, as in the paper (docs/CASE_STUDIES.md)."""
+    p = _planner("time-scale")
+    c = get_case("post-overtake")
+    scene = perceive(c, c.ego0)
+    local = p._local(scene)
+    ret = p.plan(scene).u.ravel()
+    v_straight = p.rulebook.violations(np.zeros(6), local)
+    v_return = p.rulebook.violations(ret, local)
+    assert v_straight[3] == 0.0 < v_return[3]  # straight keeps lane_centering satisfied
+    assert v_straight[1] > 5 * v_return[1]  # ... but is far worse on drivable_area
+    assert dws_reward(v_return) > dws_reward(v_straight)
+    assert dws_reward(v_straight / 10) > dws_reward(v_return / 10)

@@ -1,0 +1,85 @@
+"""``lexsumo bench planner``: plan time and minimum-rank share per method and case study.
+
+For each method (Algorithm 1, Algorithm 2, DWS) and offline case study, run the closed
+loop (10 s, ``--quick``: 3 s) with the default planner (8 starts) and report the plan
+time (median, p99, ms of host wall time per ``Planner.plan``, compile excluded by a
+warm-up plan) and the share of steps whose plan has the minimum rank found by a dense
+search over the inputs (``offline.dense_min_rank``). A last row times ``time-scale`` with
+one start on the jaywalker scene padded with 15 further agents (16 in all).
+
+Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share``.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from typing import Any
+
+import numpy as np
+
+from lexsumo.offline import CASES, closed_loop, dense_min_rank, get_case, pedestrian, perceive
+from lexsumo.planner import Planner, PlannerConfig
+from lexsumo.scene import KIND_VEHICLE
+
+METHODS = ("time-scale", "central-path", "dws")
+
+
+def _sixteen_agent_case() -> Any:
+    case = get_case("jaywalker-infeasible")
+    agents = list(case.agents)
+    for i in range(9):
+        agents.append(pedestrian(25.0 + 6.0 * i, -2.6 - 0.2 * (i % 3)))  # on the kerb
+    for i in range(6):
+        agents.append({"xy": (40.0 + 15.0 * i, case.lane_width), "vel": (-10.0, 0.0),
+                       "heading": np.pi, "length": 4.5, "width": 1.8, "mass": 1500.0,
+                       "kind": KIND_VEHICLE})
+    return case.__class__("jaywalker-16-agents", case.ego0, tuple(agents))
+
+
+def _row(method: str, case: str, starts: int, agents: int, ms: np.ndarray,
+         share: float) -> dict[str, Any]:
+    return {"method": method, "case": case, "starts": starts, "agents": agents,
+            "steps": int(len(ms)), "median_ms": float(np.median(ms)),
+            "p99_ms": float(np.percentile(ms, 99)), "min_rank_share": float(share)}
+
+
+def main(args: Any) -> int:
+    quick = bool(getattr(args, "quick", False))
+    duration = 3.0 if quick else None
+    rows = []
+    for method in METHODS:
+        planner = Planner(PlannerConfig(method=method))
+        for name in CASES:
+            case = get_case(name)
+            planner.plan(perceive(case, case.ego0))  # compile outside the timing
+            r = closed_loop(planner, case, duration, keep_scenes=True)
+            best = np.array([dense_min_rank(planner, s) for s in r.scenes])
+            rows.append(_row(method, name, planner.config.starts, len(case.agents),
+                             r.plan_ms, np.mean(r.ranks >= best)))
+            print(_fmt(rows[-1]), flush=True)
+    case = _sixteen_agent_case()
+    planner = Planner(PlannerConfig(method="time-scale", starts=1))
+    scene = perceive(case, case.ego0)
+    planner.plan(scene)
+    n = 30 if quick else 200
+    ms, ranks = [], []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        plan = planner.plan(scene)
+        ms.append((time.perf_counter() - t0) * 1e3)
+        ranks.append(plan.rank)
+    best = dense_min_rank(planner, scene)
+    rows.append(_row("time-scale", case.name, 1, len(case.agents), np.asarray(ms),
+                     np.mean(np.asarray(ranks) >= best)))
+    print(_fmt(rows[-1]), flush=True)
+    if getattr(args, "json", None):
+        with open(args.json, "w") as fh:
+            json.dump(rows, fh, indent=1)
+    return 0
+
+
+def _fmt(r: dict[str, Any]) -> str:
+    return (f"{r['method']:>13} {r['case']:>22} starts={r['starts']} agents={r['agents']:>2} "
+            f"steps={r['steps']:>3} median={r['median_ms']:8.2f} ms p99={r['p99_ms']:8.2f} ms "
+            f"min_rank_share={r['min_rank_share']:.2f}")
