@@ -10,12 +10,13 @@ minimum rank, else the lowest-violating rank any run reached on that instance.
 Row keys: method, schedule, case, starts, n, median_ms, p99_ms (wall time per solve),
 cpu_median_ms (process CPU time per solve: less sensitive to a loaded machine), min_rank_share,
 mean_iterations, compile_s, speedup_vs_preemptive (median of preemptive with 1 start
-on the same case / this median).
+on the same case / this median), load_avg_1m (1-minute load average after the config ran).
 """
 
 from __future__ import annotations
 
 import json
+import os
 import pathlib
 import time
 from typing import Any
@@ -62,19 +63,22 @@ def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict
     for case in cases or all_cases():
         rng = np.random.default_rng(12345)
         inst = [case.sample(rng) for _ in range(n)]
-        raw = []
+        raw, loads = [], []
         for method, schedule, opts in CONFIGS:
             for starts in (1, 16):
                 sub = inst[:n_slow] if (method == "preemptive" and starts > 1) else inst
                 ms, cpu, ranks, its, comp = _run_config(case, method, opts, starts, sub)
                 raw.append((method, schedule, starts, ms, cpu, ranks, its, comp))
+                loads.append(os.getloadavg()[0])
         # reference minimum rank: known, else the best (highest) rank reached by any run
         ref = np.full(n, case.min_rank if case.min_rank is not None else -1)
         if case.min_rank is None:
             for *_, ranks, _its, _c in raw:
                 ref[: len(ranks)] = np.maximum(ref[: len(ranks)], ranks)
-        pre = next(np.median(r[3]) for r in raw if r[0] == "preemptive" and r[2] == 1)
-        for method, schedule, starts, ms, cpu, ranks, its, comp in raw:
+        pre = next((np.median(r[3]) for r in raw if r[0] == "preemptive" and r[2] == 1), None)
+        for (method, schedule, starts, ms, cpu, ranks, its, comp), load in zip(
+            raw, loads, strict=True
+        ):
             med = float(np.median(ms))
             rows.append(
                 {
@@ -91,7 +95,8 @@ def run_bench(quick: bool = False, cases: list[Case] | None = None) -> list[dict
                     ),
                     "mean_iterations": round(float(np.mean(its)), 1),
                     "compile_s": round(comp, 3),
-                    "speedup_vs_preemptive": round(pre / med, 1) if med > 0 else None,
+                    "speedup_vs_preemptive": round(pre / med, 1) if pre and med > 0 else None,
+                    "load_avg_1m": round(load, 2),  # machine load while measured
                 }
             )
     return rows
