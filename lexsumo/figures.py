@@ -132,12 +132,19 @@ def levelsets(out_dir: str, grid: int = 121) -> str:
 
 
 def trajectories(out_dir: str, case_name: str, methods: list[str],
-                 duration: float | None = None) -> tuple[str, dict[str, Any]]:
-    """Write ``<case>.png`` with one panel per method; returns (path, loop results)."""
+                 duration: float | None = None,
+                 planners: dict[str, Planner] | None = None) -> tuple[str, dict[str, Any]]:
+    """Write ``<case>.png`` with one panel per method; returns (path, loop results).
+
+    ``planners`` caches one Planner (one compiled solver) per method across calls."""
     import matplotlib.pyplot as plt
 
     case = get_case(case_name)
-    results = {m: closed_loop(Planner(PlannerConfig(method=m)), case, duration) for m in methods}
+    planners = {} if planners is None else planners
+    for m in methods:
+        if m not in planners:
+            planners[m] = Planner(PlannerConfig(method=m))
+    results = {m: closed_loop(planners[m], case, duration) for m in methods}
     xs = np.concatenate([r.fine_states[:, 0] for r in results.values()])
     x_lim = (max(ROAD_X[0], float(xs.min()) - 6.0), min(ROAD_X[1], float(xs.max()) + 6.0))
     fig, axes = plt.subplots(len(methods), 1, figsize=(12, 2.3 * len(methods) + 0.6),
@@ -178,7 +185,8 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--grid: expected an integer >= 3, got {args.grid}")
     os.makedirs(args.out, exist_ok=True)
     print(levelsets(args.out, args.grid))
+    planners: dict[str, Planner] = {}
     for c in cases:
-        path, _ = trajectories(args.out, c, methods, args.duration)
+        path, _ = trajectories(args.out, c, methods, args.duration, planners)
         print(path)
     return 0
