@@ -210,3 +210,22 @@ def test_bad_x0_and_rulebook(region_rb) -> None:  # noqa: ANN001
         solver(np.zeros(3))
     with pytest.raises(ValueError, match="n_dim"):
         lx.make_solver(region_rb, "time-scale", n_dim=0)
+
+
+def test_bench_solvers_rows_and_json(tmp_path, monkeypatch) -> None:  # noqa: ANN001
+    import json
+    from types import SimpleNamespace
+
+    import lexsumo.bench.solvers as bench
+    from lexsumo.bench.problems import region_case
+
+    monkeypatch.setattr(bench, "CONFIGS", [bench.CONFIGS[0]])
+    monkeypatch.setattr(bench, "all_cases", lambda: [region_case()])
+    out = tmp_path / "rows.json"
+    assert bench.main(SimpleNamespace(json=str(out), quick=True)) == 0
+    rows = json.loads(out.read_text())
+    assert {(r["method"], r["starts"]) for r in rows} == {("time-scale", 1), ("time-scale", 16)}
+    keys = {"method", "case", "starts", "median_ms", "p99_ms", "min_rank_share"}
+    for r in rows:
+        assert keys <= set(r) and r["case"] == "region-2d"
+        assert r["min_rank_share"] == 1.0 and r["median_ms"] > 0
