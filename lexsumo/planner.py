@@ -283,9 +283,9 @@ class Planner:
 
     def plan(self, scene: Scene) -> Plan:
         """Solve the rulebook on ``scene``; never NaN/inf (see the module doc)."""
+        t0 = time.perf_counter()
         scene = self._local(self._check_scene(scene))
         cfg, T = self.config, self.config.steps
-        t0 = time.perf_counter()
         x0 = np.tile([cfg.vehicle.a_min, 0.0], T)
         if cfg.warm_start and self._prev_u is not None:
             x0 = self._prev_u
