@@ -102,3 +102,13 @@ def test_cli_runs_sumocfg_in_a_subprocess(tmp_path: Path) -> None:
     res = json.loads((out / "run.json").read_text())
     assert res["ego"] == "early" and res["method"] == "sumo" and res["status"] == "ok"
     assert (out / "fcd.xml").exists() and (out / "steps.parquet").exists()
+
+
+def test_cli_runs_a_scenario(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "o"
+    code = main(["run", str(ROOT / "scenarios" / "post_overtake.toml"), "--method", "sumo",
+                 "--duration", "1.5", "--seed", "3", "--out", str(out)])
+    assert code == 0, capsys.readouterr().err
+    res = json.loads((out / "run.json").read_text())
+    assert res["seed"] == 3 and res["method"] == "sumo" and res["end_reason"] == "time_limit"
+    assert "post_overtake [sumo]" in capsys.readouterr().out

@@ -24,6 +24,11 @@ def test_arterial_drives_through_the_intersection_with_followers(tmp_path: Path)
     followers: list[tuple[float, str, float, float]] = []  # t, id, gap m, speed m/s
 
     def watch(t, sumo):
+        if abs(t - 21.0) < 1e-6:  # a fast car right behind the ego: it must follow it
+            sumo.route.add("probe_route", ["M0", "M1", "M2", "M3"])
+            sumo.vehicle.add("probe", "probe_route", departLane="1", departPos="0",
+                             departSpeed="max")
+            sumo.vehicle.setSpeedFactor("probe", 1.3)
         if "ego" not in sumo.vehicle.getIDList():
             return
         f = sumo.vehicle.getFollower("ego", 40.0)
