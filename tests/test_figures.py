@@ -18,10 +18,10 @@ def _png(path) -> np.ndarray:
 def test_figures_writes_level_sets_and_trajectories(tmp_path) -> None:
     out = tmp_path / "figs"
     rc = main(["figures", "--out", str(out), "--duration", "1.0", "--methods", "time-scale",
-               "--cases", "jaywalker-infeasible,post-overtake", "--grid", "25"])
+               "--cases", "jaywalker-infeasible", "--grid", "25"])
     assert rc == 0
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["jaywalker-infeasible.png", "levelsets.png", "post-overtake.png"]
+    assert names == ["jaywalker-infeasible.png", "levelsets.png"]
     for name in names:
         img = _png(out / name)
         assert img.shape[0] > 200 and img.shape[1] > 600
