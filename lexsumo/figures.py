@@ -145,8 +145,10 @@ def trajectories(out_dir: str, case_name: str, methods: list[str],
         if m not in planners:
             planners[m] = Planner(PlannerConfig(method=m))
     results = {m: closed_loop(planners[m], case, duration) for m in methods}
-    xs = np.concatenate([r.fine_states[:, 0] for r in results.values()])
-    x_lim = (max(ROAD_X[0], float(xs.min()) - 6.0), min(ROAD_X[1], float(xs.max()) + 6.0))
+    xs = np.concatenate([r.fine_states[:, 0] for r in results.values()]
+                        + [np.array([a["xy"][0] + 4.0 for a in case.agents])])
+    hi = max(float(xs.max()) + 6.0, float(xs.min()) + 30.0)
+    x_lim = (max(ROAD_X[0], float(xs.min()) - 6.0), min(ROAD_X[1], hi))
     fig, axes = plt.subplots(len(methods), 1, figsize=(12, 2.3 * len(methods) + 0.6),
                              squeeze=False)
     vp = PlannerConfig().vehicle
