@@ -134,7 +134,9 @@ class EgoController:
         extend_route: append the straightest successor edge whenever less than
             ``EXTEND_AHEAD`` m of route remain (for demand vehicles with short routes).
         jaywalkers: ``JaywalkerSpec``s (scenario schema) scripted by this controller.
-        replan_every: plan every k SUMO steps, executing the stored plan in between.
+        replan_every: plan every k SUMO steps, executing the stored plan in between; a
+            plan is made at once when executing the stored one would violate a rule ranked
+            above the plan's rank (event-triggered re-plan).
         respect_signals: a red light ahead becomes a standing obstacle at its stop line.
     """
 
@@ -200,6 +202,7 @@ class EgoController:
         self._present = False
         self._pending_move = False
         self._n_ext = 0
+        self._since_plan = 0
 
     # ---------------------------------------------------------------- takeover
     def _ego_present(self) -> bool:
@@ -382,29 +385,17 @@ class EgoController:
         per = self.perception.perceive(st, t, self._stop_lines(st))
         own_coll = footprints_overlap(st, self.length, self.width, per.agents)
         t1 = time.perf_counter()
-        k = self._n % self.replan_every
-        if k == 0 or self._plan is None:
-            self._plan = self.planner.plan(per.scene)
-            self._plan_t = t
-            plan_ms = float(getattr(self._plan, "plan_ms", (time.perf_counter() - t1) * 1e3))
-            planned = True
-        else:
-            plan_ms, planned = 0.0, False
+        planned, plan_ms = False, 0.0
+        if self._plan is None or self._since_plan >= self.replan_every:
+            plan_ms, planned = self._replan(per.scene, t, t1), True
+        u0, new_st, viol, t2, t3, t4 = self._execute(st, per.scene, t)
+        if not planned and self._surprised(viol):
+            # event-triggered re-plan: executing the stored plan would now violate a rule
+            # it was planned to satisfy (e.g. a leader braked): plan again at once
+            plan_ms, planned = self._replan(per.scene, t, t1), True
+            u0, new_st, viol, t2, t3, t4 = self._execute(st, per.scene, t)
+        self._since_plan = 1 if planned else self._since_plan + 1
         plan = self._plan
-        u = np.asarray(plan.u, dtype=float).reshape(-1, 2)
-        p_dt = float(getattr(getattr(self.planner, "config", None), "dt", self.dt) or self.dt)
-        iu = min(int((t - self._plan_t + 1e-9) // p_dt), len(u) - 1)
-        u0 = u[iu]
-        t2 = time.perf_counter()
-        new = self.integrate(np.array([st.x, st.y, st.yaw, st.v]), u0)
-        new_st = EgoState(float(new[0]), float(new[1]), float(new[2]), float(new[3]))
-        loc = world_to_local(st, np.array([[new_st.x, new_st.y]]))[0]
-        motion = np.array([[0.0, 0.0, 0.0, st.v],
-                           [loc[0], loc[1], math.remainder(new_st.yaw - st.yaw, 2 * math.pi),
-                            new_st.v]])
-        t3 = time.perf_counter()
-        viol = self.planner.evaluate_motion(per.scene, motion, self.dt)
-        t4 = time.perf_counter()
         self._actuate(new_st, float(u0[0]))
         s_new, lat_new = self.route.project(np.array([new_st.x, new_st.y]))
         if abs(lat_new) > OFF_ROUTE_LAT:
@@ -435,6 +426,33 @@ class EgoController:
         row["_eval_ms"] = (t4 - t3) * 1e3
         row["_planned"] = planned
         return row
+
+    def _replan(self, scene: Any, t: float, t_start: float) -> float:
+        self._plan = self.planner.plan(scene)
+        self._plan_t = t
+        return float(getattr(self._plan, "plan_ms", (time.perf_counter() - t_start) * 1e3))
+
+    def _execute(self, st: EgoState, scene: Any, t: float) -> tuple:
+        """Input of the stored plan for time t, the state after one SUMO step and the
+        violations of that executed step (plus timestamps for the time split)."""
+        u = np.asarray(self._plan.u, dtype=float).reshape(-1, 2)
+        p_dt = float(getattr(getattr(self.planner, "config", None), "dt", self.dt) or self.dt)
+        u0 = u[min(int((t - self._plan_t + 1e-9) // p_dt), len(u) - 1)]
+        t2 = time.perf_counter()
+        new = self.integrate(np.array([st.x, st.y, st.yaw, st.v]), u0)
+        new_st = EgoState(float(new[0]), float(new[1]), float(new[2]), float(new[3]))
+        loc = world_to_local(st, np.array([[new_st.x, new_st.y]]))[0]
+        motion = np.array([[0.0, 0.0, 0.0, st.v],
+                           [loc[0], loc[1], math.remainder(new_st.yaw - st.yaw, 2 * math.pi),
+                            new_st.v]])
+        t3 = time.perf_counter()
+        viol = self.planner.evaluate_motion(scene, motion, self.dt)
+        return u0, new_st, viol, t2, t3, time.perf_counter()
+
+    def _surprised(self, viol: dict) -> bool:
+        """The executed step violates a rule ranked above the stored plan's rank."""
+        rank = getattr(self.planner, "rank", None)
+        return callable(rank) and int(rank(viol)) < int(self._plan.rank)
 
     def _stop_lines(self, st: EgoState) -> list[dict]:
         """A virtual wall at the next traffic light's stop line while it shows red (or
