@@ -367,6 +367,7 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
         "--fcd-output", str(fcd),
         "--collision.check-junctions", "true",
         "--collision.action", "warn",
+        "--collision.mingap-factor", "0",  # physical contact only (default: gap < minGap)
         "--no-step-log", "true",
         "--duration-log.disable", "true",
     ]
