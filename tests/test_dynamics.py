@@ -100,12 +100,14 @@ def test_substeps_sample_the_same_trajectory() -> None:
 def test_gradient_matches_finite_differences_and_is_finite_at_zero_steering() -> None:
     s0 = jnp.array([0.0, 0.0, 0.0, 6.0])
 
+    @jax.jit
     def f(u: jnp.ndarray) -> jnp.ndarray:
         tr = rollout_fine(s0, u, 0.5, P, 5)
         return jnp.sum(tr[:, 1] ** 2) + jnp.sum(tr[:, 0])
 
+    grad = jax.jit(jax.grad(f))
     for u in (jnp.zeros(6), jnp.array([1.0, 0.2, -1.0, -0.1, 0.5, 0.3])):
-        g = np.asarray(jax.grad(f)(u))
+        g = np.asarray(grad(u))
         assert np.isfinite(g).all()
         eps = 1e-6
         fd = [(f(u + eps * e) - f(u - eps * e)) / (2 * eps) for e in jnp.eye(6)]
