@@ -197,9 +197,16 @@ def _import_rule_modules(mods: tuple[str, ...]) -> None:
 
 
 def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
-    """The driving rule ``fn(states, times, scene)`` for ``spec`` (ego params filled in)."""
+    """The driving rule ``fn(states, times, scene)`` for ``spec`` (ego params filled in).
+
+    The key ``scale`` (reserved by the planner, default 1) multiplies the violation: it
+    changes nothing for the candidate function as λ → ∞ but does for DWS and weighted sums.
+    """
     name = spec["name"]
-    params = {k: v for k, v in spec.items() if k != "name"}
+    params = {k: v for k, v in spec.items() if k not in ("name", "scale")}
+    scale = spec.get("scale", 1.0)
+    if not isinstance(scale, int | float) or not np.isfinite(scale) or scale <= 0:
+        raise ValueError(f"planner.rules[{name!r}].scale: expected a number > 0, got {scale!r}")
     factory = _RULE_FACTORIES.get(name)
     if factory is not None:
         try:
@@ -209,7 +216,10 @@ def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
         for key, attr in _EGO_KEYS.items():
             if key in sig and key not in params:
                 params[key] = getattr(vehicle, attr)
-    return get_rule(name, **params).fn
+    fn = get_rule(name, **params).fn
+    if scale == 1.0:
+        return fn
+    return lambda states, times, scene: scale * fn(states, times, scene)
 
 
 class Planner:

@@ -101,3 +101,20 @@ def test_dws_returns_here_because_the_linear_robustness_term_outweighs_one_step(
     assert v_straight[1] > 5 * v_return[1]  # ... but is far worse on drivable_area
     assert dws_reward(v_return) > dws_reward(v_straight)
     assert dws_reward(v_straight / 10) > dws_reward(v_return / 10)
+
+
+def test_scaled_dws_reward_prefers_straight_but_its_descent_returns() -> None:
+    """With every rule scaled by 0.1 the DWS reward prefers going straight, yet the DWS
+    descent returns: at the straight decision the saturated lane_centering step has no
+    gradient, while drivable_area's linear term pulls back (docs/CASE_STUDIES.md)."""
+    from lexsumo.rules.driving import PAPER_RULES
+
+    p = Planner(PlannerConfig(method="dws",
+                              rules=[{"name": r, "scale": 0.1} for r in PAPER_RULES]))
+    c = get_case("post-overtake")
+    scene = perceive(c, c.ego0)
+    plan = p.plan(scene)
+    v_plan = np.array([plan.violations[n] for n in p.rule_names])
+    v_straight = p.rulebook.violations(np.zeros(6), p._local(scene))
+    assert plan.states[-1, 1] < 1.0  # heads back to the matching lane
+    assert dws_reward(v_straight) > dws_reward(v_plan)  # ... although straight scores higher

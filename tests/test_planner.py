@@ -162,3 +162,15 @@ def test_window_lanes_keeps_the_geometry_near_the_ego() -> None:
 def test_plan_rejects_a_non_scene(planner: Planner) -> None:
     with pytest.raises(ValueError, match="scene: expected a lexsumo.scene.Scene"):
         planner.plan({"lanes": []})
+
+
+def test_rule_scale_multiplies_the_violation() -> None:
+    base = Planner({**FAST, "rules": [{"name": "progress"}]})
+    scaled = Planner({**FAST, "rules": [{"name": "progress", "scale": 0.1}]})
+    scene = _scene(0)
+    st = np.tile([0.0, 0.0, 0.0, 10.0], (3, 1))
+    v1 = base.evaluate_motion(scene, st, 0.1)["progress"]
+    v2 = scaled.evaluate_motion(scene, st, 0.1)["progress"]
+    np.testing.assert_allclose(v2, 0.1 * v1, rtol=1e-12)
+    with pytest.raises(ValueError, match="scale: expected a number > 0"):
+        Planner({"rules": [{"name": "progress", "scale": 0.0}]})
