@@ -174,3 +174,27 @@ def test_rule_scale_multiplies_the_violation() -> None:
     np.testing.assert_allclose(v2, 0.1 * v1, rtol=1e-12)
     with pytest.raises(ValueError, match="scale: expected a number > 0"):
         Planner({"rules": [{"name": "progress", "scale": 0.0}]})
+
+
+def test_warm_start_starts_from_the_previous_plan_cold_start_does_not(planner) -> None:
+    seen = []
+    real = planner.solver
+
+    def recording(x0, *args, **kwargs):
+        seen.append(np.array(x0))
+        return real(x0, *args, **kwargs)
+
+    scene = _scene(1)
+    planner.solver = recording
+    try:
+        first = planner.plan(scene)
+        planner.plan(scene)  # cold (the paper's default): the same braking start again
+        object.__setattr__(planner.config, "warm_start", True)
+        planner.plan(scene)
+    finally:
+        object.__setattr__(planner.config, "warm_start", False)
+        planner.solver = real
+    brake = np.tile([planner.config.vehicle.a_min, 0.0], 3)
+    np.testing.assert_array_equal(seen[0], brake)
+    np.testing.assert_array_equal(seen[1], brake)
+    np.testing.assert_array_equal(seen[2], first.u.ravel())
