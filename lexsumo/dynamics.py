@@ -45,7 +45,7 @@ class VehicleParams:
     length: float = 4.5  # footprint, centred on the CoM
     width: float = 1.8
     mass: float = 1500.0
-    a_min: float = -4.5  # strongest braking (SUMO's default passenger decel)
+    a_min: float = -6.0  # strongest braking
     a_max: float = 3.0
     delta_max: float = 0.5  # |δ| bound
     v_max: float = 20.0

@@ -19,8 +19,17 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.offline import CASES, ROAD_X, CaseStudy, closed_loop, get_case, pedestrian, perceive
-from lexsumo.planner import Planner, PlannerConfig
+from lexsumo.offline import (
+    CASES,
+    ROAD_X,
+    CaseStudy,
+    case_planner_config,
+    closed_loop,
+    get_case,
+    pedestrian,
+    perceive,
+)
+from lexsumo.planner import Planner
 
 METHOD_LABEL = {"central-path": "Algorithm 1 (central-path)",
                 "time-scale": "Algorithm 2 (time-scale)", "dws": "DWS"}
@@ -92,7 +101,7 @@ def levelsets(out_dir: str, grid: int = 121) -> str:
     from lexsumo.scalarise import candidate_raw
     from lexsumo.scene import EgoState
 
-    planner = Planner(PlannerConfig(horizon=0.5, dt=0.5, starts=1))
+    planner = Planner(case_planner_config(horizon=0.5, dt=0.5, starts=1))
     vp = planner.config.vehicle
     case = CaseStudy("levelsets", EgoState(0.0, 0.0, 0.0, 5.0), (pedestrian(6.5, -0.5),))
     scene = planner._local(perceive(case, case.ego0))
@@ -143,7 +152,7 @@ def trajectories(out_dir: str, case_name: str, methods: list[str],
     planners = {} if planners is None else planners
     for m in methods:
         if m not in planners:
-            planners[m] = Planner(PlannerConfig(method=m))
+            planners[m] = Planner(case_planner_config(m))
     results = {m: closed_loop(planners[m], case, duration) for m in methods}
     xs = np.concatenate([r.fine_states[:, 0] for r in results.values()]
                         + [np.array([a["xy"][0] + 4.0 for a in case.agents])])
@@ -151,7 +160,7 @@ def trajectories(out_dir: str, case_name: str, methods: list[str],
     x_lim = (max(ROAD_X[0], float(xs.min()) - 6.0), min(ROAD_X[1], hi))
     fig, axes = plt.subplots(len(methods), 1, figsize=(12, 2.3 * len(methods) + 0.6),
                              squeeze=False)
-    vp = PlannerConfig().vehicle
+    vp = case_planner_config().vehicle
     for ax, (m, r) in zip(axes[:, 0], results.items(), strict=True):
         _draw_road(ax, case, x_lim)
         _draw_agents(ax, case, 2.0)

@@ -9,8 +9,8 @@ Case studies (paper Section V, numbers documented in docs/CASE_STUDIES.md):
 
 * ``jaywalker-infeasible``: ego at 50 km/h in its lane, a pedestrian frozen 18 m ahead,
   0.5 m right of the lane centre; its 2 m safety distance covers the lane; stopping
-  before it needs 16.1 m of the 13 m available at a_min = -6 m/s², so the
-  minimum-rank decision overtakes via the oncoming lane.
+  before it needs 21.4 m of the 10 m available at a_min = -4.5 m/s² (``CASE_VEHICLE``),
+  so the minimum-rank decision overtakes via the oncoming lane.
 * ``jaywalker-feasible``: the same at 18 km/h: stopping in lane is feasible.
 * ``post-overtake``: ego at 50 km/h in the centre of the oncoming lane, no agents.
 
@@ -74,6 +74,19 @@ def pedestrian(x: float, y: float) -> dict:
     """A frozen pedestrian (world frame): 0.5 m × 0.6 m, 75 kg, velocity 0."""
     return {"xy": (x, y), "vel": (0.0, 0.0), "heading": np.pi / 2, "length": 0.5,
             "width": 0.6, "mass": 75.0, "kind": KIND_PEDESTRIAN}
+
+
+# The case studies brake at SUMO's default passenger deceleration, 4.5 m/s² (the planner's
+# default a_min is -6): at -6 the ego could stop *beside* the pedestrian, half in the
+# oncoming lane, a lexicographic optimum over 1.5 s it then never leaves.
+CASE_VEHICLE = {"a_min": -4.5}
+
+
+def case_planner_config(method: str = "time-scale", **kw: Any) -> Any:
+    """The PlannerConfig the case studies use: ``method``, CASE_VEHICLE, ``kw`` overrides."""
+    from lexsumo.planner import PlannerConfig
+
+    return PlannerConfig(method=method, vehicle=dict(CASE_VEHICLE), **kw)
 
 
 JAYWALKER_X = 15.0  # m ahead of the ego's centre at t = 0

@@ -7,8 +7,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lexsumo.offline import JAYWALKER_X, closed_loop, dense_min_rank, get_case, perceive
-from lexsumo.planner import Planner, PlannerConfig
+from lexsumo.offline import (
+    JAYWALKER_X,
+    case_planner_config,
+    closed_loop,
+    dense_min_rank,
+    get_case,
+    perceive,
+)
+from lexsumo.planner import Planner
 from lexsumo.rulebook import RANK_TOL
 from lexsumo.scalarise import dws_reward
 
@@ -20,7 +27,7 @@ _LOOPS: dict[tuple[str, str], object] = {}
 
 def _planner(method: str) -> Planner:
     if method not in _PLANNERS:
-        _PLANNERS[method] = Planner(PlannerConfig(method=method))
+        _PLANNERS[method] = Planner(case_planner_config(method))
     return _PLANNERS[method]
 
 
@@ -109,8 +116,8 @@ def test_scaled_dws_reward_prefers_straight_but_its_descent_returns() -> None:
     gradient, while drivable_area's linear term pulls back (docs/CASE_STUDIES.md)."""
     from lexsumo.rules.driving import PAPER_RULES
 
-    p = Planner(PlannerConfig(method="dws",
-                              rules=[{"name": r, "scale": 0.1} for r in PAPER_RULES]))
+    p = Planner(case_planner_config(
+        "dws", rules=[{"name": r, "scale": 0.1} for r in PAPER_RULES]))
     c = get_case("post-overtake")
     scene = perceive(c, c.ego0)
     plan = p.plan(scene)

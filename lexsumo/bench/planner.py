@@ -18,8 +18,16 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.offline import CASES, closed_loop, dense_min_rank, get_case, pedestrian, perceive
-from lexsumo.planner import Planner, PlannerConfig
+from lexsumo.offline import (
+    CASES,
+    case_planner_config,
+    closed_loop,
+    dense_min_rank,
+    get_case,
+    pedestrian,
+    perceive,
+)
+from lexsumo.planner import Planner
 from lexsumo.scene import KIND_VEHICLE
 
 METHODS = ("time-scale", "central-path", "dws")
@@ -49,7 +57,7 @@ def main(args: Any) -> int:
     duration = 3.0 if quick else None
     rows = []
     for method in METHODS:
-        planner = Planner(PlannerConfig(method=method))
+        planner = Planner(case_planner_config(method))
         for name in CASES:
             case = get_case(name)
             planner.plan(perceive(case, case.ego0))  # compile outside the timing
@@ -59,7 +67,7 @@ def main(args: Any) -> int:
                              r.plan_ms, np.mean(r.ranks >= best)))
             print(_fmt(rows[-1]), flush=True)
     case = _sixteen_agent_case()
-    planner = Planner(PlannerConfig(method="time-scale", starts=1))
+    planner = Planner(case_planner_config("time-scale", starts=1))
     scene = perceive(case, case.ego0)
     planner.plan(scene)
     n = 30 if quick else 200
