@@ -2,8 +2,10 @@
 
 A fixed small batch (``post_overtake``, 1 s simulated per run; ``sumo`` and ``time-scale``
 with 2 planner starts over 4 seeds = 8 runs, or 4 ``sumo`` runs with ``--quick``) runs once
-as a warm-up (JAX compilation cache, file cache), then with 1 and with 2 workers. Each run
-gets a fresh worker process, as in production, so process start-up is part of the cost.
+as a warm-up (JAX compilation cache, file cache), then with 1 and with 2 workers,
+alternating (1, 2, 2, 1; once with ``--quick``), keeping the best wall time of each count
+so that a load spike from other processes does not decide the speed-up. Each run gets a
+fresh worker process, as in production, so process start-up is part of the cost.
 
 Rows: ``workers, runs, wall_s, runs_per_min, speedup`` (vs 1 worker), plus ``cpu_count``
 and the 1-minute load average before the measurement (other processes on the machine
@@ -33,7 +35,7 @@ def _spec(path: Path, quick: bool) -> Path:
 
 
 def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list[dict[str, Any]]:
-    """Run the fixed batch with each worker count; one row per count."""
+    """Run the fixed batch with each worker count; one row per count (best of the reps)."""
     from lexsumo.batch import run_batch
     from lexsumo.batch_spec import load_spec, parse_spec
 
@@ -43,16 +45,24 @@ def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list
         spec = load_spec(_spec(root / "spec.toml", quick))
         warm = parse_spec({**spec.raw, "seeds": [99]}, spec.path)  # one run per method
         run_batch(warm, root / "warm", workers=2, progress=False)
-        for w in workers_list:
+        order = list(workers_list) if quick else [*workers_list, *workers_list[::-1]]
+        best: dict[int, dict[str, Any]] = {}
+        for i, w in enumerate(order):
             load1 = os.getloadavg()[0]
             t0 = time.perf_counter()
-            res = run_batch(spec, root / f"w{w}", workers=w, progress=False)
+            res = run_batch(spec, root / f"r{i}w{w}", workers=w, progress=False)
             wall = time.perf_counter() - t0
             if res.failed:
                 raise RuntimeError(f"bench batch had failed runs:\n{res.summary()}")
-            rows.append({"workers": w, "runs": res.total, "wall_s": round(wall, 2),
-                         "runs_per_min": round(res.total / wall * 60, 2),
-                         "cpu_count": os.cpu_count(), "load_avg_1min": round(load1, 2)})
+            row = {"workers": w, "runs": res.total, "wall_s": round(wall, 2),
+                   "runs_per_min": round(res.total / wall * 60, 2),
+                   "walls_s": [*best.get(w, {}).get("walls_s", []), round(wall, 2)],
+                   "cpu_count": os.cpu_count(), "load_avg_1min": round(load1, 2)}
+            if w not in best or wall < best[w]["wall_s"]:
+                best[w] = row
+            else:
+                best[w]["walls_s"] = row["walls_s"]
+        rows = [best[w] for w in workers_list]
     finally:
         shutil.rmtree(root, ignore_errors=True)
     base = rows[0]["runs_per_min"] if rows else 0.0
