@@ -84,9 +84,9 @@ def test_post_overtake_returns_to_own_lane(tmp_path_factory, method: str) -> Non
 
 
 def test_post_overtake_dws_matches_offline(tmp_path_factory) -> None:
-    """The paper reports DWS going straight on in the oncoming lane. With this rulebook
-    the offline closed loop (``lexsumo.offline.closed_loop(dws, "post-overtake")``)
-    returns to the ego lane within 1.5 s; SUMO reproduces that offline behaviour."""
+    """The paper reports DWS going straight on in the oncoming lane. docs/CASE_STUDIES.md:
+    "Our DWS also returns" offline (projected descent follows the linear drivable_area
+    robustness term back to the lane); SUMO reproduces that offline behaviour."""
     res, df = _run(tmp_path_factory, "post_overtake", "dws", 3.0)
     assert res["status"] == "ok" and res["method"] == "dws"
     assert df["drivable_area"].iloc[0] > TOL
