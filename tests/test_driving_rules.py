@@ -149,3 +149,29 @@ def test_bad_parameters_raise_value_errors_naming_them() -> None:
         get_rule("lane_centering", lanes="left")
     with pytest.raises(ValueError, match="unknown rule 'nope'"):
         get_rule("nope")
+
+
+def _walker_scene(y: float) -> object:
+    walker = dict(PED, xy=(12.0, y), vel=(1.4, 0.0), heading=0.0)
+    return make_scene(LANES, [walker], (180.0, 0.0), 10.0)
+
+
+def test_sidewalk_walker_gets_the_off_road_safety_distance_and_a_road_walker_the_full_one() -> None:
+    # ego centred in its lane, straight ahead at 10 m/s, passing the walker at 12-27 m
+    st = _traj(0.0, 10.0)
+    fn = FNS["avoid_collision"]
+    # sidewalk 3.2 m right of the lane centre (lane edge at -1.75 m): ego disc 1.17 m +
+    # walker disc 0.31 m + 2 m reaches 3.48 m > 3.2 m; with the 0.3 m off-road distance
+    # it reaches 1.78 m and the straight-ahead motion is clear
+    assert float(fn(st, TIMES, _walker_scene(-3.2))) == 0.0
+    full = get_rule("avoid_collision", safety_ped_off_road=2.0).fn
+    assert float(full(st, TIMES, _walker_scene(-3.2))) > 0.0
+    # a walker in the lane (1.6 m right of its centre) keeps the full 2 m distance
+    v, g = jax.value_and_grad(lambda s: fn(s, TIMES, _walker_scene(-1.6)))(st)
+    assert float(v) > 0.0 and float(jnp.linalg.norm(g)) > 0.0
+    none_off = get_rule("avoid_collision", safety_ped_off_road=0.0).fn
+    assert float(none_off(st, TIMES, _walker_scene(-1.6))) == float(v)
+    # 0.2 m left of the centre the 0.3 m distance would clear it (1.78 m < 1.8 m): 2 m holds
+    assert float(fn(_traj(0.2, 10.0), TIMES, _walker_scene(-1.6))) > 0.0
+    with pytest.raises(ValueError, match="safety_ped_off_road"):
+        get_rule("avoid_collision", safety_ped_off_road=-1.0)

@@ -28,6 +28,7 @@ from lexsumo.rules.geometry import (
     disc_layout,
     ego_velocity,
     lane_frame,
+    polyline_distance,
     safe_norm,
 )
 from lexsumo.scene import KIND_PEDESTRIAN
@@ -45,6 +46,7 @@ def _positive(name: str, val: float, allow_zero: bool = False) -> float:
 def avoid_collision(
     safety_ped: float = 2.0,
     safety_veh: float = 0.5,
+    safety_ped_off_road: float = 0.3,
     n_discs: int = 3,
     agent_discs: int = 3,
     v_floor: float = 1.0,
@@ -58,10 +60,15 @@ def avoid_collision(
     ``E = ½ m_e m_a / (m_e + m_a) · (|v_ego - v_agent|² + v_floor²)`` in kJ (the energy
     of a perfectly inelastic impact; ``v_floor`` m/s keeps an overlap at zero relative
     speed a violation). Footprints: ``n_discs`` / ``agent_discs`` discs covering the
-    rectangles; ``safety`` is ``safety_ped`` m for pedestrians, ``safety_veh`` m else.
-    Units kJ·m².
+    rectangles; ``safety`` is ``safety_ped`` m for a pedestrian on the road,
+    ``safety_ped_off_road`` m for a pedestrian off every lane of the scene (e.g. on the
+    sidewalk: the scene's lanes are the vehicle lanes) and ``safety_veh`` m for vehicles.
+    A pedestrian is on the road at a sample when its predicted centre lies within half
+    a lane width of some lane's centre line (within the polyline's extent); this
+    depends on the scene only, never on the decision. Units kJ·m².
     """
     _positive("safety_ped", safety_ped, True)
+    _positive("safety_ped_off_road", safety_ped_off_road, True)
     _positive("safety_veh", safety_veh, True)
     _positive("v_floor", v_floor)
     if int(n_discs) < 1 or int(agent_discs) < 1:
@@ -75,9 +82,13 @@ def avoid_collision(
         a_c = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])  # (K, A, na, 2)
         diff = ego_c[:, None, :, None, :] - a_c[:, :, None, :, :]  # (K, A, ne, na, 2)
         dist = safe_norm(diff)
-        safety = jnp.where(scene.agent_kind == KIND_PEDESTRIAN, safety_ped, safety_veh)
-        reach = e_rad + a_rad + safety  # (A,)
-        pen = jnp.maximum(0.0, reach[None, :, None, None] - dist)
+        # pedestrians off every lane (sidewalk) get the smaller safety distance
+        d_lane = polyline_distance(a_xy, scene.lane_xy, scene.lane_mask)  # (K, A, L)
+        on_road = jnp.any((d_lane <= 0.5 * scene.lane_width) & scene.lane_mask, axis=-1)
+        ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
+        safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
+        reach = e_rad + a_rad[None, :] + safety  # (K, A)
+        pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
         pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
         m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
         v_rel = ego_velocity(states)[:, None, :] - scene.agent_vel[None, :, :]
