@@ -28,14 +28,8 @@ class UserError(Exception):
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="lexsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    for name, modname in COMMANDS.items():
-        try:
-            mod = importlib.import_module(modname)
-        except ModuleNotFoundError as exc:  # a subcommand not built yet
-            if exc.name != modname:
-                raise
-            continue
-        mod.add_parser(sub)
+    for modname in COMMANDS.values():
+        importlib.import_module(modname).add_parser(sub)
     return parser
 
 
