@@ -87,7 +87,7 @@ def _draw_ego(ax: Any, states: np.ndarray, length: float, width: float, dark: bo
 
 
 def _safety(planner: Planner) -> float:
-    for r in planner.config.rules:
+    for r in planner.config.rule_specs:
         if r["name"] == "avoid_collision":
             return float(r.get("safety_ped", 2.0))
     return 0.0

@@ -55,6 +55,7 @@ class CaseStudy:
     sim_dt: float = 0.5  # s between plans (the planner's dt: one solve per time step)
     record_substeps: int = 5  # executed motion sampled every sim_dt / record_substeps
     goal_xy: tuple[float, float] = (GOAL_X, 0.0)
+    curve_radius: float = 0.0  # m; > 0: the road curves left with this ego-lane radius
     notes: str = ""
     extra: dict = field(default_factory=dict)
 
@@ -68,6 +69,27 @@ class CaseStudy:
             {"xy": ego_lane, "width": w, "ok": 1.0, "speed": self.speed_limit},
             {"xy": oncoming, "width": w, "ok": 0.0, "speed": self.speed_limit},
         ]
+
+
+CURVE_BACK, CURVE_AHEAD, CURVE_GOAL = 10.0, 40.0, 60.0  # m along the lane (as SUMO perceives)
+
+
+def _curve_lanes(case: CaseStudy, ego: EgoState) -> tuple[list[dict], tuple[float, float]]:
+    """World-frame lane windows ``[-10, +40]`` m around the ego on a left curve (centre of
+    curvature (0, R); the ego lane has radius R and runs CCW from the origin along +x,
+    the oncoming lane radius R - w) and the goal 60 m ahead on the ego lane."""
+    r, w = case.curve_radius, case.lane_width
+    s_e = r * np.arctan2(ego.x, r - ego.y)
+    phi = np.linspace(s_e - CURVE_BACK, s_e + CURVE_AHEAD, 24) / r
+
+    def arc(rad: float, ph: np.ndarray) -> np.ndarray:
+        return np.stack([rad * np.sin(ph), r - rad * np.cos(ph)], axis=1)
+
+    g = arc(r, np.array([(s_e + CURVE_GOAL) / r]))[0]
+    return [
+        {"xy": arc(r, phi), "width": w, "ok": 1.0, "speed": case.speed_limit},
+        {"xy": arc(r - w, phi[::-1]), "width": w, "ok": 0.0, "speed": case.speed_limit},
+    ], (float(g[0]), float(g[1]))
 
 
 def pedestrian(x: float, y: float) -> dict:
@@ -107,11 +129,22 @@ CASES: dict[str, CaseStudy] = {
 }
 
 
+# Further offline worlds (not paper case studies; not in the bench's method x case table)
+SCENES: dict[str, CaseStudy] = {
+    "curve-250m": CaseStudy(
+        "curve-250m", EgoState(0.0, 0.0, 0.0, 20.0), (), speed_limit=22.2, curve_radius=250.0,
+        notes="rural left curve, R = 250 m, 22.2 m/s limit, nobody near: keep speed in lane"),
+}
+
+
 def get_case(name: str) -> CaseStudy:
-    """The case study called ``name``; unknown names raise ValueError listing valid ones."""
-    if name not in CASES:
-        raise ValueError(f"unknown case study {name!r}; valid: {', '.join(CASES)}")
-    return CASES[name]
+    """The case study (or further offline scene) called ``name``; unknown names raise
+    ValueError listing valid ones."""
+    if name in CASES:
+        return CASES[name]
+    if name in SCENES:
+        return SCENES[name]
+    raise ValueError(f"unknown case study {name!r}; valid: {', '.join([*CASES, *SCENES])}")
 
 
 def agents_at(case: CaseStudy, t: float) -> list[dict]:
@@ -126,8 +159,12 @@ def agents_at(case: CaseStudy, t: float) -> list[dict]:
 
 def perceive(case: CaseStudy, ego: EgoState, t: float = 0.0) -> Scene:
     """The local-frame Scene the ego sees at world state ``ego`` and time ``t``."""
-    lanes = []
-    for lane in case.lanes_world():
+    lanes, goal_world = [], case.goal_xy
+    if case.curve_radius > 0:
+        world, goal_world = _curve_lanes(case, ego)
+    else:
+        world = case.lanes_world()
+    for lane in world:
         lanes.append(dict(lane, xy=world_to_local(ego, lane["xy"])))
     agents = []
     for a in agents_at(case, t):
@@ -135,7 +172,7 @@ def perceive(case: CaseStudy, ego: EgoState, t: float = 0.0) -> Scene:
             a, xy=world_to_local(ego, np.asarray(a["xy"], float)),
             vel=vec_world_to_local(ego, np.asarray(a["vel"], float)),
             heading=float(a["heading"]) - ego.yaw))
-    goal = world_to_local(ego, np.asarray(case.goal_xy, float))
+    goal = world_to_local(ego, np.asarray(goal_world, float))
     return make_scene(lanes, agents, tuple(goal), ego.v)
 
 

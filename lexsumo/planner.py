@@ -4,16 +4,20 @@ The decision is the flat input sequence ``u (2T,) = [a_0, δ_0, ...]`` over
 ``T = horizon / dt`` steps, bounded by the vehicle's limits. Each configured rule is
 evaluated on the exact bicycle rollout from ``(0, 0, 0, scene.ego_v)`` sampled every
 ``dt / substeps`` (excluding t = 0, which no decision can change), and the rulebook
-(one level per rule, in configuration order) is minimised by the core's solver.
+(one level per configuration entry, in order; a list entry is one level) is minimised
+by the core's solver.
 
-Starts. ``warm_start = False`` (the paper's default, Section V-A): start 0 is the
-fixed input "brake hard straight ahead" ``(a_min, 0)`` at every step, independent of
-earlier plans; ``warm_start = True``: start 0 is the previous plan's ``u``. Starts
-1..K-1 are uniform random in the input box (the paper's Rand(D), drawn by the core
-from ``seed``; the same every call, so a plan is a deterministic function of the
-scene). Measured on the case studies (docs/CASE_STUDIES.md): from ``u = 0`` a
-pedestrian ahead leaves the descent near a saddle, while from the braking start it
-both finds the in-lane stop when one exists and swerves when none does.
+Starts. ``warm_start = False`` (the paper's default, Section V-A): start 0 is the fixed
+input "brake hard straight ahead" ``(a_min, 0)`` at every step, independent of earlier
+plans; ``warm_start = True``: start 0 is the previous plan's ``u``. With K >= 2 starts,
+start 1 follows the route lane (``lane_follow_start``: pure pursuit at the lane's speed;
+without it the descent did not find the steering that holds a 250 m-radius curve at
+speed and the ego slowed to 6.6 m/s). Starts 2..K-1 are uniform random in the input box
+(the paper's Rand(D), drawn by the core from ``seed``; the same every call, so a plan is
+a deterministic function of the scene). Measured on the case studies
+(docs/CASE_STUDIES.md): from ``u = 0`` a pedestrian ahead leaves the descent near a
+saddle, while from the braking start it both finds the in-lane stop when one exists and
+swerves when none does.
 
 One jitted solver is built per Planner; scenes are data (fixed padded shapes), so the
 planner never recompiles as agents come and go. The planner never returns NaN/inf:
@@ -46,6 +50,9 @@ from lexsumo.solvers import METHODS, make_solver
 # Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 10: 9 λ values to 1e8).
 METHOD_OPTIONS: dict[str, dict[str, Any]] = {
     "central-path": {"max_iter": 200, "inner_max": 20, "rho": 10.0},
+    # Algorithm 2: ρ = 3 per step reaches λ_max = 1e8 in 17 steps (the core's ρ = 1.5
+    # needs 46); measured on the case studies and the 16-agent scene: same ranks
+    "time-scale": {"rho": 3.0, "max_iter": 40},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }
@@ -62,7 +69,9 @@ class PlannerConfig:
     """Planner configuration (e.g. a scenario's ``[planner]`` table).
 
     ``rules``: list of ``{"name": ..., **params}`` in rulebook order (most important
-    first); ``rule_modules``: modules imported first (they register user rules);
+    first); an entry may be a list of such tables: rules of equal priority forming one
+    level (violations summed), e.g. ``[{name="a"}, [{name="b"}, {name="c"}]]``;
+    ``rule_modules``: modules imported first (they register user rules);
     ``lambda0``, ``rho``, ``max_iter``: None = ``METHOD_OPTIONS`` / the core's default;
     ``solver_options``: further options of ``lexsumo.make_solver``; ``substeps``: rule
     samples per input step; ``lane_points``: each lane is cut to the stretch the ego can
@@ -112,10 +121,18 @@ class PlannerConfig:
         rules = self.rules
         if not isinstance(rules, list | tuple) or not rules:
             raise ValueError("planner.rules: expected a non-empty list of {name=..., ...}")
+        norm: list[Any] = []
         for i, r in enumerate(rules):
-            if not isinstance(r, dict) or not isinstance(r.get("name"), str):
-                raise ValueError(f"planner.rules[{i}]: expected a table with a string 'name'")
-        object.__setattr__(self, "rules", tuple(dict(r) for r in rules))
+            group = r if isinstance(r, list | tuple) else None
+            members = group if group is not None else [r]
+            if group is not None and not group:
+                raise ValueError(f"planner.rules[{i}]: an empty list; expected rules of one level")
+            for r2 in members:
+                if not isinstance(r2, dict) or not isinstance(r2.get("name"), str):
+                    raise ValueError(f"planner.rules[{i}]: expected a table with a string "
+                                     "'name' (or a list of such tables: one level)")
+            norm.append(dict(r) if group is None else tuple(dict(r2) for r2 in group))
+        object.__setattr__(self, "rules", tuple(norm))
         mods = self.rule_modules
         if isinstance(mods, str) or not all(isinstance(m, str) for m in mods):
             raise ValueError("planner.rule_modules: expected a list of module names")
@@ -123,6 +140,22 @@ class PlannerConfig:
         object.__setattr__(self, "vehicle", VehicleParams.from_dict(self.vehicle))
         if not isinstance(self.solver_options, dict):
             raise ValueError("planner.solver_options: expected a table/dict")
+
+    @property
+    def rule_specs(self) -> tuple[dict[str, Any], ...]:
+        """The rule tables flattened in rulebook order (a level's list expanded)."""
+        return tuple(r2 for r in self.rules
+                     for r2 in (r if isinstance(r, tuple) else (r,)))
+
+    @property
+    def rule_levels(self) -> tuple[tuple[int, ...], ...]:
+        """Indices into ``rule_specs`` per rulebook level."""
+        out, i = [], 0
+        for r in self.rules:
+            n = len(r) if isinstance(r, tuple) else 1
+            out.append(tuple(range(i, i + n)))
+            i += n
+        return tuple(out)
 
     @property
     def steps(self) -> int:
@@ -188,6 +221,79 @@ def window_lanes(scene: Scene, radius: float, points: int) -> Scene:
     return scene._replace(lane_xy=a + frac[..., None] * d)
 
 
+def _np_step(s: np.ndarray, a: float, delta: float, dt: float, p: VehicleParams) -> np.ndarray:
+    """``dynamics.step`` in numpy (host side, no dispatch): exact arc under ``(a, δ)``."""
+    x, y, yaw, v0 = s
+    v1 = v0 + a * dt
+    if abs(a) < 1e-4:
+        dist = min(max(v0 + 0.5 * a * dt, 0.0), p.v_max) * dt
+    else:
+        def g(w: float) -> float:
+            return 0.0 if w <= 0 else (0.5 * w * w if w <= p.v_max
+                                       else 0.5 * p.v_max**2 + p.v_max * (w - p.v_max))
+        dist = (g(v1) - g(v0)) / a
+    beta = np.arctan(p.l_r / (p.l_f + p.l_r) * np.tan(delta))
+    dyaw = np.sin(beta) / p.l_r * dist
+    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
+    ang = yaw + beta + 0.5 * dyaw
+    return np.array([x + chord * np.cos(ang), y + chord * np.sin(ang), yaw + dyaw,
+                     min(max(v1, 0.0), p.v_max)])
+
+
+def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
+                      lookahead_s: float = 1.0, lookahead_min: float = 6.0) -> np.ndarray:
+    """A deterministic start ``u (2T,)``: follow the route lane nearest the ego.
+
+    Pure pursuit on the centre line of the nearest lane matching the route (any lane if
+    none does): per step, the look-ahead point ``max(lookahead_min, v·lookahead_s)`` m
+    along the lane from the ego's projection sets the path curvature
+    ``κ = 2 sin α / d`` (α its bearing, d its distance), the CoM-curvature of the
+    bicycle ``sin β / l_r`` gives δ; the acceleration brings the speed to the lane's
+    limit (capped by v_max) over the horizon. Brake straight if there is no lane.
+    """
+    mask = np.asarray(scene.lane_mask, bool)
+    ok = mask & (np.asarray(scene.lane_ok) > 0.5)
+    sel = ok if ok.any() else mask
+    brake = np.tile([p.a_min, 0.0], steps)
+    if not sel.any():
+        return brake
+    xy_all = np.asarray(scene.lane_xy, np.float64)
+    dist0 = np.where(sel, np.min(np.linalg.norm(xy_all, axis=-1), axis=1), np.inf)
+    lane = int(np.argmin(dist0))
+    xy = xy_all[lane]
+    seg = np.diff(xy, axis=0)
+    seg_len = np.linalg.norm(seg, axis=1)
+    if seg_len.sum() <= 1e-6:
+        return brake
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    v_target = min(float(np.asarray(scene.lane_speed)[lane]), p.v_max)
+    s = np.array([0.0, 0.0, 0.0, float(np.asarray(scene.ego_v))])
+    u = []
+    for _ in range(steps):
+        q = s[:2] - xy[:-1]
+        t = np.clip(np.sum(q * seg, axis=1) / np.maximum(seg_len**2, 1e-12), 0.0, 1.0)
+        d = np.linalg.norm(q - t[:, None] * seg, axis=1)
+        j = int(np.argmin(d))
+        s_target = cum[j] + t[j] * seg_len[j] + max(lookahead_min, s[3] * lookahead_s)
+        if s_target <= cum[-1]:
+            target = np.array([np.interp(s_target, cum, xy[:, 0]),
+                               np.interp(s_target, cum, xy[:, 1])])
+        else:  # beyond the lane's end: extend its last segment
+            last = seg[-1] / max(seg_len[-1], 1e-12)
+            target = xy[-1] + (s_target - cum[-1]) * last
+        rel = target - s[:2]
+        ld = max(float(np.hypot(*rel)), 1e-6)
+        alpha = np.arctan2(rel[1], rel[0]) - s[2]
+        kappa = 2.0 * np.sin(alpha) / ld
+        beta = np.arcsin(np.clip(kappa * p.l_r, -1.0, 1.0))
+        delta = float(np.clip(np.arctan(np.tan(beta) * (p.l_f + p.l_r) / p.l_r),
+                              -p.delta_max, p.delta_max))
+        a = float(np.clip((v_target - s[3]) / (steps * dt), p.a_min, p.a_max))
+        u.extend([a, delta])
+        s = _np_step(s, a, delta, dt, p)
+    return np.asarray(u, np.float64)
+
+
 def _import_rule_modules(mods: tuple[str, ...]) -> None:
     for m in mods:
         try:
@@ -229,19 +335,24 @@ class Planner:
         cfg = config if isinstance(config, PlannerConfig) else PlannerConfig.from_dict(config)
         self.config = cfg
         _import_rule_modules(cfg.rule_modules)
-        names = [r["name"] for r in cfg.rules]
+        specs = cfg.rule_specs
+        names = [r["name"] for r in specs]
         dup = sorted({n for n in names if names.count(n) > 1})
         if dup:
             raise ValueError(f"planner.rules: duplicate rule names {dup}")
-        self._fns = [_build_rule_fn(r, cfg.vehicle) for r in cfg.rules]
+        self._fns = [_build_rule_fn(r, cfg.vehicle) for r in specs]
         self.rule_names: tuple[str, ...] = tuple(names)
         T, n_sub = cfg.steps, cfg.substeps
         self._times = jnp.arange(1, T * n_sub + 1, dtype=jnp.float64) * (cfg.dt / n_sub)
 
         def make(fn: Any) -> Any:
-            return lambda u, scene: fn(self._shared_traj(u, scene), self._times, scene)
+            return lambda traj, scene: fn(traj, self._times, scene)
 
-        self.rulebook = Rulebook([Rule(n, make(f)) for n, f in zip(names, self._fns, strict=True)])
+        # one shared rollout per evaluation (the core calls prepare once, then each rule)
+        rules = [Rule(n, make(f)) for n, f in zip(names, self._fns, strict=True)]
+        levels = [tuple(rules[i] for i in lev) for lev in cfg.rule_levels]
+        self.rulebook = Rulebook([lev[0] if len(lev) == 1 else lev for lev in levels],
+                                 prepare=lambda u, scene: self._traj(u, scene)[1:])
         opts = {**METHOD_OPTIONS.get(cfg.method, {}), **cfg.solver_options}
         for key, opt in (("lambda0", "lam0"), ("rho", "rho"), ("max_iter", "max_iter")):
             if getattr(cfg, key) is not None and cfg.method not in ("preemptive",):
@@ -253,18 +364,6 @@ class Planner:
         self._eval = jax.jit(lambda st, tm, scene: jnp.stack(
             [f(st, tm, scene) for f in self._fns]))
         self._prev_u: np.ndarray | None = None
-        self._memo: tuple[Any, Any, Any] | None = None
-
-    def _shared_traj(self, u: Any, scene: Scene) -> Any:
-        """Sampled rollout ``(T*substeps, 4)`` (t > 0), built once per traced ``u``: the
-        core evaluates the rules one by one on the same tracer, and sharing the
-        trajectory lets XLA also share the lane projections (about 2x faster)."""
-        memo = self._memo
-        if memo is not None and memo[0] is u and memo[1] is scene:
-            return memo[2]
-        traj = self._traj(u, scene)[1:]
-        self._memo = (u, scene, traj)
-        return traj
 
     def _traj(self, u: Any, scene: Scene) -> Any:
         s0 = jnp.stack([0.0, 0.0, 0.0, jnp.asarray(scene.ego_v, jnp.float64)])
@@ -299,6 +398,8 @@ class Planner:
         x0 = np.tile([cfg.vehicle.a_min, 0.0], T)
         if cfg.warm_start and self._prev_u is not None:
             x0 = self._prev_u
+        if cfg.starts > 1:  # start 1: follow the route lane (a curve at speed)
+            x0 = np.stack([x0, lane_follow_start(scene, cfg.dt, T, cfg.vehicle)])
         reason, res = "", None
         try:
             res = self.solver(x0, self.lo, self.hi, data=scene, seed=cfg.seed)

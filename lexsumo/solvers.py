@@ -24,13 +24,14 @@ step0 = 1, step_max = 1e3, step_rule = "bb", grow = 2, beta = 0.5, c1 = 1e-4, ma
 (4 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
 (dws), tol = RANK_TOL (multi-start selection), start_scale = 1, history = False.
 
-Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds) and starts
-1..K-1 are drawn from ``seed``: uniform in [lo, hi] for coordinates with both bounds
-finite, else ``x0 + start_scale · N(0, 1)`` clipped to the bounds (``start_scale``
-default 1.0, units of x). All K are solved in one vmapped jitted call; the result is
-the lexicographically best start: among starts filter level by level (keep those
-within ``tol`` of the best value at that level), then the lowest objective f, then
-the lowest start index. Deterministic given (x0, bounds, data, seed).
+Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds; a ``Solver`` also
+takes ``x0 (m, n)``, m <= K: starts 0..m-1) and the remaining starts are drawn from
+``seed``: uniform in [lo, hi] for coordinates with both bounds finite, else ``x0 +
+start_scale · N(0, 1)`` clipped to the bounds (``start_scale`` default 1.0, units of x).
+All K are solved in one vmapped jitted call; the result is the lexicographically best
+start: among starts filter level by level (keep those within ``tol`` of the best value
+at that level), then the lowest objective f, then the lowest start index. Deterministic
+given (x0, bounds, data, seed).
 
 A ``Solver`` is jitted once per (data structure, shapes); calling it again with new
 values of x0/lo/hi/data/seed never recompiles (``solver.n_traces`` counts traces).
@@ -186,28 +187,35 @@ def _as_bounds(n: int, lo: Any, hi: Any) -> tuple[np.ndarray, np.ndarray]:
     return out[0], out[1]
 
 
-def _as_x0(n: int, x0: Any) -> np.ndarray:
+def _as_x0(n: int, x0: Any, max_rows: int = 1) -> np.ndarray:
     a = np.asarray(x0, dtype=np.float64)
-    if a.shape != (n,):
-        raise ValueError(f"x0: expected shape ({n},), got {a.shape}")
+    ok = a.shape == (n,) or (max_rows > 1 and a.ndim == 2 and a.shape[1] == n
+                             and 1 <= a.shape[0] <= max_rows)
+    if not ok:
+        more = f" or (m <= {max_rows}, {n})" if max_rows > 1 else ""
+        raise ValueError(f"x0: expected shape ({n},){more}, got {a.shape}")
     if not np.isfinite(a).all():
         raise ValueError("x0: expected finite values")
     return a
 
 
 def _start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
-    """Starts ``(K, n)``: row 0 = clip(x0); rows 1.. uniform in finite boxes, else noisy x0."""
+    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(m, n)``); the others
+    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``)."""
+    x0 = jnp.atleast_2d(x0)
+    m = x0.shape[0]
     x0c = jnp.clip(x0, lo, hi)
-    if k == 1:
-        return x0c[None]
+    if k == m:
+        return x0c
     key = jax.random.PRNGKey(seed)
     ku, kn = jax.random.split(key)
-    n = x0.shape[0]
+    n = x0.shape[1]
     fin = jnp.isfinite(lo) & jnp.isfinite(hi)
     u = jax.random.uniform(ku, (k - 1, n), dtype=jnp.float64)
     box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
-    noisy = jnp.clip(x0 + scale * jax.random.normal(kn, (k - 1, n), dtype=jnp.float64), lo, hi)
-    return jnp.concatenate([x0c[None], jnp.where(fin, box, noisy)], axis=0)
+    noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
+    noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
+    return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
 
 
 def _scalars_to_arrays(data: Any) -> Any:
@@ -219,7 +227,8 @@ def _scalars_to_arrays(data: Any) -> Any:
 class Solver:
     """A compiled solver for one rulebook, method, decision size ``n_dim`` and ``starts``.
 
-    ``solver(x0 (n,), lo (n,) | None, hi (n,) | None, data=None, seed=0) -> SolveResult``.
+    ``solver(x0 (n,), lo (n,) | None, hi (n,) | None, data=None, seed=0) -> SolveResult``;
+    ``x0`` may also be ``(m, n)`` with ``m <= starts``: m given starts, the rest random.
     Rule outputs are not value-checked per call (for speed); ``solver.check(x0, data)``
     or ``solve`` do that once.
     """
@@ -272,12 +281,12 @@ class Solver:
 
     def check(self, x0: Any, data: Any = None) -> np.ndarray:
         """Validate every rule's output at x0 (see ``Rulebook.check``)."""
-        return self.rb.check(_as_x0(self.n_dim, x0), data)
+        return self.rb.check(np.atleast_2d(_as_x0(self.n_dim, x0, self.starts))[0], data)
 
     def __call__(
         self, x0: Any, lo: Any = None, hi: Any = None, data: Any = None, seed: int = 0
     ) -> SolveResult:
-        x0 = _as_x0(self.n_dim, x0)
+        x0 = _as_x0(self.n_dim, x0, self.starts)
         lo, hi = _as_bounds(self.n_dim, lo, hi)
         if not isinstance(seed, int | np.integer):
             raise ValueError(f"seed: expected an integer, got {seed!r}")

@@ -74,10 +74,13 @@ def test_stopping_is_infeasible_at_50_and_feasible_at_18_kmh() -> None:
 def test_feasible_jaywalker_stops_in_lane_before_the_pedestrian(method: str) -> None:
     r = _loop(method, "jaywalker-feasible")
     assert not r.fallback.any()
-    assert np.all(r.executed[:, :4] == 0.0), "rules 0-3 must hold on the executed motion"
+    # rules 0-3 hold on the executed motion (satisfied = within the core's RANK_TOL:
+    # Algorithm 1 may end a sample 1e-8 m outside the 0.1 m centering band, 1e-16 m²)
+    assert np.all(r.executed[:, :4] <= RANK_TOL), "rules 0-3 must hold on the executed motion"
+    assert np.all(r.executed[:, :3] == 0.0)
     assert np.all(r.ranks == 4)
     assert r.states[-1, 3] == 0.0 and r.states[-1, 0] < JAYWALKER_X - 3.0
-    assert np.all(np.abs(r.fine_states[:, 1]) < 0.1 + 1e-9)
+    assert np.all(np.abs(r.fine_states[:, 1]) < 0.1 + 1e-6)
 
 
 @pytest.mark.parametrize("method", ["time-scale", "central-path"])
@@ -125,3 +128,19 @@ def test_scaled_dws_reward_prefers_straight_but_its_descent_returns() -> None:
     v_straight = p.rulebook.violations(np.zeros(6), p._local(scene))
     assert plan.states[-1, 1] < 1.0  # heads back to the matching lane
     assert dws_reward(v_straight) > dws_reward(v_plan)  # ... although straight scores higher
+
+
+def test_curved_road_keeps_speed_in_lane_with_the_lane_following_start() -> None:
+    # rural left curve, R = 250 m, limit 22.2 m/s, nobody near (the SUMO rural_traffic
+    # ego slowed to 6.5 m/s here: from the braking and random starts alone the descent
+    # does not find the steering that follows the curve at speed)
+    p = Planner({"method": "time-scale"})  # the planner's defaults (a_min -6, 8 starts)
+    r = closed_loop(p, "curve-250m", 6.0)
+    case = get_case("curve-250m")
+    R = case.curve_radius
+    lateral = np.hypot(r.states[:, 0], r.states[:, 1] - R) - R  # left of the lane centre
+    assert np.all(r.states[:, 3] > 18.0), r.states[:, 3]
+    assert np.all(np.abs(lateral) < 0.3), lateral
+    i = r.rule_names.index("drivable_area")
+    assert np.all(r.executed[:, i] == 0.0) and not r.fallback.any()
+    assert np.all(r.ranks >= 4)  # only progress (the goal 60 m ahead) is violated

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from lexsumo.offline import get_case, pedestrian, perceive
-from lexsumo.planner import Plan, Planner, PlannerConfig, window_lanes
+from lexsumo.planner import Plan, Planner, PlannerConfig, lane_follow_start, window_lanes
 from lexsumo.rules.driving import PAPER_RULES
 from lexsumo.scene import MAX_AGENTS, EgoState, make_scene
 
@@ -195,6 +195,69 @@ def test_warm_start_starts_from_the_previous_plan_cold_start_does_not(planner) -
         object.__setattr__(planner.config, "warm_start", False)
         planner.solver = real
     brake = np.tile([planner.config.vehicle.a_min, 0.0], 3)
-    np.testing.assert_array_equal(seen[0], brake)
-    np.testing.assert_array_equal(seen[1], brake)
-    np.testing.assert_array_equal(seen[2], first.u.ravel())
+    follow = lane_follow_start(planner._local(scene), 0.5, 3, planner.config.vehicle)
+    assert all(x.shape == (2, 6) for x in seen)  # start 0 (braking | previous plan), start 1
+    np.testing.assert_array_equal(seen[0][0], brake)
+    np.testing.assert_array_equal(seen[1][0], brake)
+    np.testing.assert_array_equal(seen[2][0], first.u.ravel())
+    for x in seen:
+        np.testing.assert_array_equal(x[1], follow)
+
+
+def test_lane_following_start_steers_along_a_curve_at_the_lane_speed() -> None:
+    from lexsumo.dynamics import rollout
+
+    R, v = 250.0, 18.0
+    phi = np.linspace(-10.0, 40.0, 24) / R
+    lane = {"xy": np.stack([R * np.sin(phi), R - R * np.cos(phi)], 1), "width": 3.5,
+            "ok": 1.0, "speed": 22.2}
+    right = dict(lane, xy=np.stack([R * np.sin(phi), -R * np.sin(phi)], 1), ok=0.0)
+    scene = make_scene([right, lane], [], (60.0, 7.0), v)  # the route lane is lane 1
+    p = PlannerConfig().vehicle
+    u = lane_follow_start(scene, 0.5, 3, p)
+    st = np.asarray(rollout(np.array([0.0, 0.0, 0.0, v]), u, 0.5, p))
+    lateral = np.hypot(st[:, 0], st[:, 1] - R) - R
+    assert np.all(np.abs(lateral) < 0.15), lateral  # on the curve (straight: 1.7 m off)
+    assert np.all(u[1::2] > 0.005) and st[-1, 3] > v  # steering left, speeding up
+    assert st[-1, 3] <= p.v_max + 1e-9
+    np.testing.assert_array_equal(  # no lane at all: brake straight
+        lane_follow_start(make_scene([], [], (10.0, 0.0), v), 0.5, 3, p), np.tile([-6.0, 0.0], 3))
+
+
+def test_a_sidewalk_walker_does_not_stop_the_ego_a_walker_in_the_lane_does(planner) -> None:
+    case = get_case("post-overtake")
+    ego = EgoState(0.0, 0.0, 0.0, 10.0)
+
+    def plan_with(y: float):
+        walker = dict(pedestrian(12.0, y), vel=(1.4, 0.0), heading=0.0)
+        return planner.plan(perceive(case.__class__(case.name, ego, (walker,)), ego))
+
+    side = plan_with(-3.2)  # sidewalk, 3.2 m right of the lane centre
+    assert side.violations["avoid_collision"] == 0.0
+    assert side.rank >= 4 and side.states[-1, 3] > 9.5  # keeps its speed, in lane
+    assert abs(side.states[-1, 1]) < 0.2
+    lane = plan_with(-0.5)  # in the lane: the 2 m safety distance holds, the ego reacts
+    assert lane.states[-1, 3] < 8.0 or abs(lane.states[-1, 1]) > 1.0
+
+
+def test_a_list_entry_in_rules_is_one_level_of_equal_priority() -> None:
+    cfg = PlannerConfig.from_dict({**FAST, "rules": [
+        {"name": "avoid_collision"}, [{"name": "drivable_area"}, {"name": "lane_centering"}],
+        {"name": "progress"}]})
+    assert [r["name"] for r in cfg.rule_specs] == [
+        "avoid_collision", "drivable_area", "lane_centering", "progress"]
+    assert cfg.rule_levels == ((0,), (1, 2), (3,))
+    p = Planner(cfg)
+    assert p.rule_names == ("avoid_collision", "drivable_area", "lane_centering", "progress")
+    assert p.rulebook.levels == ((0,), (1, 2), (3,))
+    # ego in the oncoming lane: drivable_area and lane_centering are summed in level 1
+    v = {"avoid_collision": 0.0, "drivable_area": 0.0, "lane_centering": 2e-6, "progress": 9.0}
+    assert p.rank(v) == 1
+    plan = p.plan(perceive(get_case("post-overtake"), get_case("post-overtake").ego0))
+    assert set(plan.violations) == set(p.rule_names) and np.isfinite(plan.u).all()
+    with pytest.raises(ValueError, match=r"planner.rules\[1\]: an empty list"):
+        PlannerConfig(rules=[{"name": "progress"}, []])
+    with pytest.raises(ValueError, match=r"planner.rules\[0\]: expected a table"):
+        PlannerConfig(rules=[[{"name": "progress"}, "speed_limit"]])
+    with pytest.raises(ValueError, match="duplicate rule names"):
+        Planner({"rules": [[{"name": "progress"}, {"name": "progress"}]]})

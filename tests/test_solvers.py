@@ -121,6 +121,22 @@ def test_nonconvex_needs_multistart(well_rb) -> None:  # noqa: ANN001
     assert np.all(many.x_all >= box[0]) and np.all(many.x_all <= box[1])
 
 
+def test_solver_takes_several_given_starts(well_rb) -> None:  # noqa: ANN001
+    box = (np.full(2, -2.5), np.full(2, 2.5))
+    solver = lx.make_solver(well_rb, "time-scale", 2, starts=4)
+    x0 = np.array([1.2, 0.3])
+    one = solver(x0, *box, seed=1)
+    x1 = np.array([-1.0, 0.0])
+    two = solver(np.array([x0, x1]), *box, seed=1)  # start 1 given
+    np.testing.assert_array_equal(two.x_all[0], one.x_all[0])  # start 0 unchanged
+    np.testing.assert_array_equal(two.x_all[2:], one.x_all[2:])  # the same random starts
+    alone = lx.make_solver(well_rb, "time-scale", 2)(x1, *box)
+    np.testing.assert_allclose(two.x_all[1], alone.x, atol=1e-12)  # solved from x1
+    assert not np.allclose(one.x_all[1], two.x_all[1])
+    with pytest.raises(ValueError, match=r"x0: expected shape \(2,\) or \(m <= 4, 2\)"):
+        solver(np.zeros((5, 2)), *box)
+
+
 class Shift(NamedTuple):
     c: jnp.ndarray  # (2,)
     w: jnp.ndarray  # ()

@@ -7,7 +7,9 @@ warm-up plan) and the share of steps whose plan has the minimum rank found by a 
 search over the inputs (``offline.dense_min_rank``). A last row times ``time-scale`` with
 one start on the jaywalker scene padded with 15 further agents (16 in all).
 
-Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share``.
+Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share,
+cpu_median_ms`` (process CPU time per plan, 16-agent row only: the machine is shared, so
+wall time alone is noisy; None elsewhere).
 """
 
 from __future__ import annotations
@@ -46,10 +48,11 @@ def _sixteen_agent_case() -> Any:
 
 
 def _row(method: str, case: str, starts: int, agents: int, ms: np.ndarray,
-         share: float) -> dict[str, Any]:
+         share: float, cpu: np.ndarray | None = None) -> dict[str, Any]:
     return {"method": method, "case": case, "starts": starts, "agents": agents,
             "steps": int(len(ms)), "median_ms": float(np.median(ms)),
-            "p99_ms": float(np.percentile(ms, 99)), "min_rank_share": float(share)}
+            "p99_ms": float(np.percentile(ms, 99)), "min_rank_share": float(share),
+            "cpu_median_ms": None if cpu is None else float(np.median(cpu))}
 
 
 def main(args: Any) -> int:
@@ -71,15 +74,16 @@ def main(args: Any) -> int:
     scene = perceive(case, case.ego0)
     planner.plan(scene)
     n = 30 if quick else 200
-    ms, ranks = [], []
+    ms, cpu, ranks = [], [], []
     for _ in range(n):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         plan = planner.plan(scene)
         ms.append((time.perf_counter() - t0) * 1e3)
+        cpu.append((time.process_time() - c0) * 1e3)
         ranks.append(plan.rank)
     best = dense_min_rank(planner, scene)
     rows.append(_row("time-scale", case.name, 1, len(case.agents), np.asarray(ms),
-                     np.mean(np.asarray(ranks) >= best)))
+                     np.mean(np.asarray(ranks) >= best), np.asarray(cpu)))
     print(_fmt(rows[-1]), flush=True)
     if getattr(args, "json", None):
         with open(args.json, "w") as fh:
@@ -90,4 +94,5 @@ def main(args: Any) -> int:
 def _fmt(r: dict[str, Any]) -> str:
     return (f"{r['method']:>13} {r['case']:>22} starts={r['starts']} agents={r['agents']:>2} "
             f"steps={r['steps']:>3} median={r['median_ms']:8.2f} ms p99={r['p99_ms']:8.2f} ms "
-            f"min_rank_share={r['min_rank_share']:.2f}")
+            f"min_rank_share={r['min_rank_share']:.2f}"
+            + ("" if r["cpu_median_ms"] is None else f" cpu={r['cpu_median_ms']:.2f} ms"))

@@ -15,6 +15,8 @@ BIG = 1e3  # m, distance used for padded (invalid) lanes
 
 def safe_norm(v: Any, axis: int = -1, eps: float = 1e-12) -> Any:
     """Euclidean norm with a finite gradient at 0 (``sqrt(|v|² + eps)``)."""
+    if axis in (-1, v.ndim - 1) and v.shape[-1] == 2:  # 2-D: elementwise, no reduction op
+        return jnp.sqrt(v[..., 0] * v[..., 0] + v[..., 1] * v[..., 1] + eps)
     return jnp.sqrt(jnp.sum(v * v, axis=axis) + eps)
 
 
@@ -82,8 +84,10 @@ def lane_frame(p: Any, lane_xy: Any, lane_mask: Any) -> tuple[Any, Any, Any, Any
     idx = jnp.argmin(dist, axis=-1)  # (K, L)
     n_seg = a.shape[1]
 
-    def pick(arr: Any) -> Any:  # (K, L, S) -> (K, L)
-        return jnp.take_along_axis(arr, idx[..., None], axis=-1)[..., 0]
+    one_hot = jnp.arange(a.shape[1])[None, None, :] == idx[..., None]  # (K, L, S)
+
+    def pick(arr: Any) -> Any:  # (K, L, S) -> (K, L): arr at idx (a masked sum, no gather)
+        return jnp.sum(jnp.where(one_hot, arr, 0.0), axis=-1)
 
     qx, qy = pick(q[..., 0]), pick(q[..., 1])
     dx = pick(jnp.broadcast_to(d[None, ..., 0], t.shape))
