@@ -28,7 +28,7 @@ Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds; a ``Solver`
 takes ``x0 (m, n)``, m <= K: starts 0..m-1) and the remaining starts are drawn from
 ``seed``: uniform in [lo, hi] for coordinates with both bounds finite, else ``x0 +
 start_scale · N(0, 1)`` clipped to the bounds (``start_scale`` default 1.0, units of x).
-All K are solved in one vmapped jitted call; the result is the lexicographically best
+All K are solved in one jitted call (one after another); the result is the lexicographically best
 start: among starts filter level by level (keep those within ``tol`` of the best value
 at that level), then the lowest objective f, then the lowest start index. Deterministic
 given (x0, bounds, data, seed).
@@ -272,7 +272,15 @@ class Solver:
 
         xs = _start_points(x0, lo, hi, seed, self.starts, self.start_scale)
         zlo, zhi = (lo - off) / scl, (hi - off) / scl
-        out = jax.vmap(lambda s: descend(cfg, level_fn, (s - off) / scl, zlo, zhi))(xs)
+        # starts one after another (lax.map), not vmapped: a vmapped while loop runs every
+        # start to the slowest one and was measured 5-9x slower than K separate solves
+        def one(s: Any) -> dict[str, Any]:
+            return descend(cfg, level_fn, (s - off) / scl, zlo, zhi)
+
+        if self.starts == 1:
+            out = jax.tree_util.tree_map(lambda a: a[None], one(xs[0]))
+        else:
+            out = jax.lax.map(one, xs)
         out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
         viol = jax.vmap(lambda x: rb.eval_jax(x, data))(out["x"])
         out["violations"] = viol
