@@ -50,9 +50,9 @@ from lexsumo.solvers import METHODS, make_solver
 # Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 10: 9 λ values to 1e8).
 METHOD_OPTIONS: dict[str, dict[str, Any]] = {
     "central-path": {"max_iter": 200, "inner_max": 20, "rho": 10.0},
-    # Algorithm 2: ρ = 3 per step reaches λ_max = 1e8 in 17 steps (the core's ρ = 1.5
+    # Algorithm 2: ρ = 5 per step reaches λ_max = 1e8 in 12 steps (the core's ρ = 1.5
     # needs 46); measured on the case studies and the 16-agent scene: same ranks
-    "time-scale": {"rho": 3.0, "max_iter": 40},
+    "time-scale": {"rho": 5.0, "max_iter": 30},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }
