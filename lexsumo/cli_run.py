@@ -32,8 +32,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, help="SUMO and planner seed")
     p.add_argument("--out", metavar="DIR", help="output directory (default runs/<name>)")
     p.add_argument("--radius", type=float, default=None, help="perception radius, m")
-    p.add_argument("--replan-every", type=int, default=1, metavar="K",
-                   help="plan every K SUMO steps (default 1)")
+    p.add_argument("--replan-every", type=int, default=None, metavar="K",
+                   help="plan every K SUMO steps (default: every planner.dt, i.e. 0.5 s, "
+                        "plus an immediate re-plan when the stored plan breaks a rule)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. planner.starts=4 (repeatable)")
     p.add_argument("--gui", action="store_true", help="run sumo-gui (through traci)")
@@ -59,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
         raise ValueError(f"--duration must be a positive number of seconds, got {args.duration:g}")
-    if args.replan_every < 1:
+    if args.replan_every is not None and args.replan_every < 1:
         raise ValueError(f"--replan-every must be >= 1, got {args.replan_every}")
     progress = not args.quiet and not os.environ.get("CI") and sys.stderr.isatty()
     if args.sumocfg:

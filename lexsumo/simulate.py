@@ -270,15 +270,17 @@ def _summary(rows: list[dict], rule_names: tuple[str, ...], dt: float, wall_s: f
 def run(scenario: Any, *, method: str | None = None, seed: int | None = None,
         out_dir: str | os.PathLike, overrides: dict[str, Any] | None = None,
         quiet: bool = True, progress: bool = False, gui: bool = False,
-        replan_every: int = 1, hook: Any = None, planner: Any = None) -> dict:
+        replan_every: int | None = None, hook: Any = None, planner: Any = None) -> dict:
     """Run one scenario (a TOML path or a loaded Scenario); returns the run.json content.
 
     ``method``: a planner method or ``"sumo"`` (SUMO drives; rules evaluated).
     ``seed``: SUMO ``--seed`` and planner seed (default: the scenario's).
     ``overrides``: dotted keys applied with ``lexsumo.scenario.apply_overrides``.
-    ``replan_every``: plan every k SUMO steps. ``hook(t, sumo_module)``: called after each
-    SUMO step (tests use it to inject faults). ``planner``: a prebuilt Planner to use
-    instead of one built from the scenario's ``[planner]`` table.
+    ``replan_every``: plan every k SUMO steps; None (default) = every planner step
+    ``planner.dt`` (0.5 s, the paper's receding horizon: k = 5 at 0.1 s SUMO steps), with an
+    immediate re-plan when the stored plan would break a rule above its rank.
+    ``hook(t, sumo_module)``: called after each SUMO step (tests use it to inject faults).
+    ``planner``: a prebuilt Planner instead of one from the scenario's ``[planner]`` table.
     Bad input raises ValueError before anything is written.
     """
     from lexsumo.scenario import apply_overrides, load_scenario
@@ -295,7 +297,7 @@ def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0
                 duration: float = 60.0, method: str | None = None, seed: int | None = None,
                 out_dir: str | os.PathLike, planner: dict[str, Any] | None = None,
                 radius: float = 60.0, quiet: bool = True, progress: bool = False,
-                gui: bool = False, replan_every: int = 1, hook: Any = None,
+                gui: bool = False, replan_every: int | None = None, hook: Any = None,
                 planner_obj: Any = None) -> dict:
     """Take over ``ego`` (an id or ``"auto"``) in an existing SUMO configuration."""
     spec = spec_from_sumocfg(cfg, ego, begin, duration, method, seed, planner, radius)
@@ -322,7 +324,7 @@ def _insert_ego(sumo: Any, spec: RunSpec, net: Any) -> None:
 
 
 def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
-            progress: bool = False, gui: bool = False, replan_every: int = 1,
+            progress: bool = False, gui: bool = False, replan_every: int | None = None,
             hook: Any = None, planner: Any = None) -> dict:
     """Run a RunSpec; see the module docstring for the outputs and end reasons."""
     from lexsumo.sumo.controller import EgoController, EgoFault
@@ -330,7 +332,7 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
     from lexsumo.sumo.pedestrians import Jaywalker
     from lexsumo.sumo.session import SumoSession, headless_config, sumo_errors
 
-    if replan_every < 1:
+    if replan_every is not None and replan_every < 1:
         raise ValueError(f"replan_every must be an integer >= 1, got {replan_every}")
     # ---- validate before anything runs or is written
     net = load_network(spec.network)
@@ -486,7 +488,7 @@ def execute(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
         "status": status,
         "error": error,
         "step_length": spec.step_length,
-        "replan_every": replan_every,
+        "replan_every": ctrl.replan_every if ctrl is not None else replan_every,
         "planner": spec.planner,
         "summary": _summary(rows, rule_names, spec.step_length, wall, timings,
                             ctrl.takeover_at if ctrl is not None else None),

@@ -132,7 +132,7 @@ def test_overtake_into_oncoming_lane_keeps_route_and_exact_pose() -> None:
         sumo = s.module
         _add(sumo, "ego", 5.0, 12.0, route)
         ctrl = EgoController("ego", pl, sumo_module=sumo, network=str(STRAIGHT),
-                             init_speed=12.0)
+                             init_speed=12.0, replan_every=1)  # a feedback stub: every step
         max_y, lanes_seen = -9.0, set()
         for _ in range(200):
             sumo.simulationStep()

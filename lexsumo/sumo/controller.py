@@ -134,9 +134,11 @@ class EgoController:
         extend_route: append the straightest successor edge whenever less than
             ``EXTEND_AHEAD`` m of route remain (for demand vehicles with short routes).
         jaywalkers: ``JaywalkerSpec``s (scenario schema) scripted by this controller.
-        replan_every: plan every k SUMO steps, executing the stored plan in between; a
-            plan is made at once when executing the stored one would violate a rule ranked
-            above the plan's rank (event-triggered re-plan).
+        replan_every: plan every k SUMO steps, executing the stored plan in between;
+            None (default): one plan per planner step ``planner.config.dt`` (0.5 s: k = 5
+            at 0.1 s SUMO steps, the paper's receding horizon). A plan is made at once
+            when executing the stored one would violate a rule ranked above the plan's
+            rank (event-triggered re-plan).
         respect_signals: a red light ahead becomes a standing obstacle at its stop line.
     """
 
@@ -154,13 +156,13 @@ class EgoController:
         init_speed: float | None = None,
         extend_route: bool = False,
         jaywalkers: Any = (),
-        replan_every: int = 1,
+        replan_every: int | None = None,
         vclass: str = "passenger",
         respect_signals: bool = True,
     ) -> None:
         if sumo_module is None:
             import libsumo as sumo_module
-        if replan_every < 1:
+        if replan_every is not None and replan_every < 1:
             raise ValueError(f"replan_every: expected an integer >= 1, got {replan_every}")
         self.sumo = sumo_module
         self.ego_id = ego_id
@@ -174,7 +176,6 @@ class EgoController:
         self.start_lat = float(start_lat)
         self.init_speed = init_speed
         self.extend_route = extend_route
-        self.replan_every = int(replan_every)
         self.vclass = vclass
         self.respect_signals = respect_signals
         if network is None:
@@ -186,6 +187,9 @@ class EgoController:
         self.net: NetworkGeometry = load_network(network)
         self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
         self.dt = float(sumo_module.simulation.getDeltaT())
+        if replan_every is None:
+            replan_every = max(1, int(round(self.planner.config.dt / self.dt)))
+        self.replan_every = int(replan_every)
         self.integrate = make_integrator(self.params, self.dt)
         self.active = False
         self.finished = False
