@@ -37,15 +37,10 @@ def test_arterial_drives_through_the_intersection_with_followers(tmp_path: Path)
             if lead and lead[0] == "ego":  # SUMO's follower sees the ego as its leader
                 followers.append((t, f[0], f[1], sumo.vehicle.getSpeed(f[0])))
 
-    # The ego departs at 20 s: 85 s simulated = 65 s under lexsumo control. avoid_collision
-    # with safety_ped = 1.0 m: the default 2.0 m reaches pedestrians walking on the
-    # sidewalk beside the lane (2.6 m from its centre), and the min-rank motion is then
-    # to crawl along at walking pace (measured: ~1 m/s for 50 s behind an empty road).
-    rules = [{"name": "avoid_collision", "safety_ped": 1.0}, {"name": "drivable_area"},
-             {"name": "speed_limit"}, {"name": "lane_centering"}, {"name": "progress"}]
+    # The ego departs at 20 s: 85 s simulated = 65 s under lexsumo control, the default
+    # rulebook (sidewalk walkers get avoid_collision's small off-road safety distance).
     res = simulate.run(ROOT / "scenarios" / "arterial_traffic.toml", out_dir=tmp_path,
-                       replan_every=5, hook=watch,
-                       overrides={"scenario.duration": 85.0, "planner.rules": rules})
+                       hook=watch, overrides={"scenario.duration": 85.0})
     df = pd.read_parquet(tmp_path / "steps.parquet")
     assert res["status"] == "ok", res["error"]
     assert res["end_reason"] in ("time_limit", "arrived")
