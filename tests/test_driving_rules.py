@@ -173,5 +173,9 @@ def test_sidewalk_walker_gets_the_off_road_safety_distance_and_a_road_walker_the
     assert float(none_off(st, TIMES, _walker_scene(-1.6))) == float(v)
     # 0.2 m left of the centre the 0.3 m distance would clear it (1.78 m < 1.8 m): 2 m holds
     assert float(fn(_traj(0.2, 10.0), TIMES, _walker_scene(-1.6))) > 0.0
+    # at the kerb edge (1 m outside the lane) the full distance still holds
+    assert float(fn(st, TIMES, _walker_scene(-2.7))) > 0.0
+    assert float(get_rule("avoid_collision", off_road_margin=0.5).fn(
+        st, TIMES, _walker_scene(-2.7))) == 0.0
     with pytest.raises(ValueError, match="safety_ped_off_road"):
         get_rule("avoid_collision", safety_ped_off_road=-1.0)

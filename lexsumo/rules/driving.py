@@ -47,6 +47,7 @@ def avoid_collision(
     safety_ped: float = 2.0,
     safety_veh: float = 0.5,
     safety_ped_off_road: float = 0.3,
+    off_road_margin: float = 1.0,
     n_discs: int = 3,
     agent_discs: int = 3,
     v_floor: float = 1.0,
@@ -64,11 +65,13 @@ def avoid_collision(
     ``safety_ped_off_road`` m for a pedestrian off every lane of the scene (e.g. on the
     sidewalk: the scene's lanes are the vehicle lanes) and ``safety_veh`` m for vehicles.
     A pedestrian is on the road at a sample when its predicted centre lies within half
-    a lane width of some lane's centre line (within the polyline's extent); this
-    depends on the scene only, never on the decision. Units kJ·m².
+    a lane width + ``off_road_margin`` m of some lane's centre line (the margin keeps
+    the full distance for people at the kerb edge or about to step in); this depends on
+    the scene only, never on the decision. Units kJ·m².
     """
     _positive("safety_ped", safety_ped, True)
     _positive("safety_ped_off_road", safety_ped_off_road, True)
+    _positive("off_road_margin", off_road_margin, True)
     _positive("safety_veh", safety_veh, True)
     _positive("v_floor", v_floor)
     if int(n_discs) < 1 or int(agent_discs) < 1:
@@ -84,7 +87,8 @@ def avoid_collision(
         dist = safe_norm(diff)
         # pedestrians off every lane (sidewalk) get the smaller safety distance
         d_lane = polyline_distance(a_xy, scene.lane_xy, scene.lane_mask)  # (K, A, L)
-        on_road = jnp.any((d_lane <= 0.5 * scene.lane_width) & scene.lane_mask, axis=-1)
+        near = d_lane <= 0.5 * scene.lane_width + off_road_margin
+        on_road = jnp.any(near & scene.lane_mask, axis=-1)
         ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
         safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
         reach = e_rad + a_rad[None, :] + safety  # (K, A)
