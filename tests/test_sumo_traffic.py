@@ -82,3 +82,32 @@ def test_real_city_sumocfg_with_auto_ego(tmp_path: Path) -> None:
     # (known limitation, docs/SUMO.md: at the large junction the planner can end up
     # standing still, the min-rank decision once no motion keeps it in the lanes)
     assert np.isfinite(df[res["rules"]]).all().all()
+
+
+def test_grid_ego_slows_before_a_left_turn(tmp_path: Path) -> None:
+    """Perception's anticipatory speed limit (docs/SUMO.md): the ego brakes for the first
+    left turn (A0B0 -> B0B1) before the planner's 1.5 s horizon reaches it, keeps below
+    the comfortable-deceleration envelope sqrt(v_turn² + 2 b d) on the approach and enters
+    the turn below sqrt(a_lat R)."""
+    from lexsumo.sumo.network import A_LAT_MAX, B_COMFORT, RoutePath, load_network
+
+    net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
+    route = RoutePath(net, ["A0B0", "B0B1"], lane_k=0)
+    _, _, s_turn, s_out = route.junction_spans[0]
+    v_turn = net.junction_speed("A0B0", "B0B1")
+    radius = min(net.turn_radius("A0B0", "B0B1", v) for v in net._via[("A0B0", "B0B1")])
+    assert 8.0 < radius < 12.0 and v_turn == pytest.approx(np.sqrt(A_LAT_MAX * radius))
+    # the ego departs at 10 s (depart_pos 5 m) and enters the turn at about 21 s
+    res = simulate.run(ROOT / "scenarios" / "grid_traffic.toml", out_dir=tmp_path,
+                       overrides={"scenario.duration": 24.0})
+    df = pd.read_parquet(tmp_path / "steps.parquet")
+    assert res["status"] == "ok", res["error"]
+    assert not df["collision"].any() and not df["sumo_collision"].any()
+    s = df["route_s"]  # m from the start of A0B0, as the route's spans
+    assert s.max() > s_turn + 2.0, "reached the turn"
+    assert df["speed"].max() > 12.0, "drove at about the 13.9 m/s limit before"
+    before = df[(s > s_turn - 40.0) & (s < s_turn)]
+    envelope = np.sqrt(v_turn**2 + 2.0 * B_COMFORT * (s_turn - s[before.index]))
+    assert (before["speed"] <= envelope + 1.0).all(), "braked in time for the turn"
+    inside = df[(s >= s_turn) & (s <= s_out)]
+    assert inside["speed"].iloc[0] < v_turn + 1.0, "entered the turn at a safe speed"

@@ -20,6 +20,12 @@ import numpy as np
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
+# anticipatory speed profile along a route (RoutePath.speed_profile)
+A_LAT_MAX = 2.5  # m/s², comfortable lateral acceleration in a junction turn: v <= sqrt(a R)
+B_COMFORT = 2.5  # m/s², comfortable deceleration towards a lower limit ahead
+LOOKAHEAD = 80.0  # m of route ahead considered
+PROFILE_DS = 0.5  # m, sample spacing of the profile
+CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
 
 _CACHE: dict[tuple[str, float], NetworkGeometry] = {}
 
@@ -234,6 +240,34 @@ class NetworkGeometry:
         h1 = math.atan2(s1[1, 1] - s1[0, 1], s1[1, 0] - s1[0, 0])
         return abs((h1 - h0 + math.pi) % (2 * math.pi) - math.pi)
 
+    def turn_radius(self, a: str, b: str, via: str) -> float:
+        """Mean radius (m) of internal lane ``via`` on the turn from edge ``a`` to ``b``:
+        its length over the edges' heading change, inf for a straight piece (a lane whose
+        own shape turns by less than CURVED_LANE, e.g. the run-up of a left turn)."""
+        lane = self.lanes[self.lane_index[via]]
+        d = np.diff(lane.shape, axis=0)
+        if len(d) < 2:
+            return math.inf
+        h = np.arctan2(d[:, 1], d[:, 0])
+        bend = float(np.abs(np.remainder(np.diff(h) + math.pi, 2 * math.pi) - math.pi).sum())
+        turn = self.turn(a, b)
+        if bend < CURVED_LANE or turn < CURVED_LANE:
+            return math.inf
+        return lane.length / turn
+
+    def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_MAX) -> float:
+        """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum
+        over its internal lanes of min(SUMO's speed, sqrt(a_lat R)); inf without any."""
+        cache = self.__dict__.setdefault("_jspeed", {})
+        key = (a, b, a_lat)
+        if key not in cache:
+            v = math.inf
+            for via in self._via.get((a, b), []):
+                r = self.turn_radius(a, b, via)
+                v = min(v, self.lanes[self.lane_index[via]].speed, math.sqrt(a_lat * r))
+            cache[key] = v
+        return cache[key]
+
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""
         best, best_turn = None, math.inf
@@ -312,18 +346,37 @@ class RoutePath:
         self.edges: list[str] = []
         self.xy = np.zeros((0, 2))
         self.s = np.zeros(0)
+        self.edge_spans: list[tuple[str, int, float, float]] = []
+        self.junction_spans: list[tuple[str, str, float, float]] = []
         self._last_s = last_s
         self.extend(edges)
 
     def extend(self, edges: list[str]) -> None:
-        """Append ``edges`` (already checked to be connected) to the centreline."""
+        """Append ``edges`` (already checked to be connected) to the centreline.
+
+        Also records where each piece lies on it: ``edge_spans`` ``(edge, lane index, s0,
+        s1)`` per edge and ``junction_spans`` ``(from edge, to edge, s0, s1)`` from the end
+        of one edge's lane to the start of the next (used by :meth:`speed_profile`)."""
         pieces = [self.xy] if len(self.xy) else []
+        s_end = self.length if len(self.xy) else 0.0
+        last = self.xy[-1] if len(self.xy) else None
         prev = self.edges[-1] if self.edges else None
         for e in edges:
+            j0 = s_end
             if prev is not None:
                 for v in self.net._via.get((prev, e), [])[:1]:
-                    pieces.append(self.net.lanes[self.net.lane_index[v]].shape)
-            pieces.append(self.net.lanes[self.net.drivable_lane(e, self.lane_k, self.vclass)].shape)
+                    lv = self.net.lanes[self.net.lane_index[v]]
+                    s_end += float(np.hypot(*(lv.shape[0] - last))) + lv.length
+                    last = lv.shape[-1]
+                    pieces.append(lv.shape)
+            k = self.net.drivable_lane(e, self.lane_k, self.vclass)
+            lane = self.net.lanes[k]
+            s0 = s_end + (float(np.hypot(*(lane.shape[0] - last))) if last is not None else 0.0)
+            if prev is not None:
+                self.junction_spans.append((prev, e, j0, s0))
+            pieces.append(lane.shape)
+            s_end, last = s0 + lane.length, lane.shape[-1]
+            self.edge_spans.append((e, k, s0, s_end))
             self.edges.append(e)
             prev = e
         xy = np.concatenate(pieces)
@@ -333,6 +386,35 @@ class RoutePath:
             xy = np.vstack([xy, xy + [0.01, 0.0]])
         self.xy = xy
         self.s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+
+    def speed_profile(self, a_lat: float = A_LAT_MAX, b: float = B_COMFORT,
+                      lookahead: float = LOOKAHEAD, ds: float = PROFILE_DS
+                      ) -> tuple[np.ndarray, np.ndarray]:
+        """Anticipatory speed limit along the route: ``(s (N,), v_eff (N,))`` m, m/s.
+
+        ``v_lim(s)`` is the speed of the edge's lane, and on a junction span
+        ``min(SUMO's internal-lane speeds, sqrt(a_lat R))`` over its internal lanes
+        (:meth:`NetworkGeometry.turn_radius`). ``v_eff(s) = min over s' in [s, s +
+        lookahead] of sqrt(v_lim(s')² + 2 b (s' - s))``: the fastest speed from which a
+        comfortable deceleration ``b`` still meets every limit ahead."""
+        n = int(math.ceil(self.length / ds)) + 1
+        grid = np.arange(n) * ds
+        vlim = np.full(n, np.inf)
+        for _, k, s0, s1 in self.edge_spans:
+            sel = (grid >= s0 - 1e-9) & (grid <= s1 + 1e-9)
+            vlim[sel] = np.minimum(vlim[sel], self.net.lanes[k].speed)
+        for a, e, s0, s1 in self.junction_spans:
+            v = self.net.junction_speed(a, e, a_lat)
+            if math.isfinite(v):
+                sel = (grid >= s0 - 1e-9) & (grid <= s1 + 1e-9)
+                if not sel.any():  # a span shorter than ds: the nearest sample
+                    sel = np.abs(grid - 0.5 * (s0 + s1)) == np.abs(grid - 0.5 * (s0 + s1)).min()
+                vlim[sel] = np.minimum(vlim[sel], v)
+        w = int(round(lookahead / ds))
+        cost = np.concatenate([vlim**2 + 2.0 * b * grid, np.full(w, np.inf)])
+        win = np.lib.stride_tricks.sliding_window_view(cost, w + 1)[:n].min(axis=1)
+        v_eff = np.sqrt(np.maximum(win - 2.0 * b * grid, 0.0))
+        return grid, v_eff
 
     @property
     def length(self) -> float:

@@ -4,6 +4,10 @@ Lanes come from the cached sumolib geometry (:mod:`lexsumo.sumo.network`), never
 from SUMO calls; agents come from two context subscriptions on the ego (vehicles
 and persons within ``radius``), i.e. one batched read per step.
 
+Speed limits: lanes of the ego's route get the anticipatory limit of
+``RoutePath.speed_profile`` (a turn ahead lowers the limit so that a comfortable
+deceleration meets it) at the ego's position along them; other lanes SUMO's limit.
+
 SUMO conventions handled here:
 
 * ``getPosition`` of a vehicle is its FRONT bumper centre; the Scene wants the
@@ -105,6 +109,7 @@ class Perception:
         self.sumo, self.net, self.ego_id, self.route = sumo, net, ego_id, route
         self.radius, self.vclass = float(radius), vclass
         self.ok_lanes = net.route_lanes(route.edges)
+        self._route_profile()
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
@@ -125,9 +130,43 @@ class Perception:
                            self._per_vars)
 
     def route_changed(self) -> None:
-        """Recompute the direction flags after the route was extended."""
+        """Recompute the direction flags and speed profile after the route was extended."""
         self.ok_lanes = self.net.route_lanes(self.route.edges)
+        self._route_profile()
         self._lane_cache_xy = None
+
+    def _route_profile(self) -> None:
+        """Anticipatory speed profile of the route (``RoutePath.speed_profile``) and the
+        route arc-length spans of its lanes: every lane of a route edge spans that edge's
+        piece, every internal lane joining two route edges the junction's piece."""
+        self._prof_s, self._prof_v = self.route.speed_profile()
+        spans: dict[int, list[tuple[float, float]]] = {}
+        for e, _, s0, s1 in self.route.edge_spans:
+            for k in self.net.edge_lanes.get(e, []):
+                spans.setdefault(k, []).append((s0, s1))
+        for a, b, s0, s1 in self.route.junction_spans:
+            for v in self.net._via.get((a, b), []):
+                spans.setdefault(self.net.lane_index[v], []).append((s0, s1))
+        self._spans = spans
+
+    def _span(self, lane: int, s_ego: float) -> tuple[float, float]:
+        """The route span of ``lane`` nearest the ego's arc length (nan, nan) if none."""
+        best, best_d = (math.nan, math.nan), math.inf
+        for s0, s1 in self._spans.get(lane, ()):
+            d = max(s0 - s_ego, s_ego - s1, 0.0)
+            if d < best_d:
+                best, best_d = (s0, s1), d
+        return best
+
+    def route_speed(self, lw: dict, s_ego: float) -> np.ndarray:
+        """Lane speeds (L,) with each route lane's limit replaced by the anticipatory limit
+        at the ego's position along it (its route span clipped to the ego's arc length)."""
+        speed = lw["speed"].copy()
+        on = lw["on_route"]
+        if on.any():
+            s = np.clip(s_ego, lw["s0"][on], lw["s1"][on])
+            speed[on] = np.minimum(speed[on], np.interp(s, self._prof_s, self._prof_v))
+        return speed
 
     # ------------------------------------------------------------------ lanes
     def _lanes_world(self, xy: np.ndarray) -> dict:
@@ -147,7 +186,8 @@ class Perception:
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
-             "ids": []}
+             "ids": [], "s0": np.full(L, np.nan), "s1": np.full(L, np.nan)}
+        s_now = self.route._last_s
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
@@ -159,6 +199,9 @@ class Perception:
             c["speed"][row] = lane.speed
             c["mask"][row] = True
             c["ids"].append(lane.id)
+            if idx[k] in self.ok_lanes:
+                c["s0"][row], c["s1"][row] = self._span(int(idx[k]), s_now)
+        c["on_route"] = ~np.isnan(c["s0"])
         self._lane_cache_xy, self._lane_cache = xy.copy(), c
         return c
 
@@ -211,6 +254,7 @@ class Perception:
         several times cheaper than going through lists of dicts every step.
         """
         xy = np.array([ego.x, ego.y])
+        s_ego, lat = self.route.project(xy)
         lw = self._lanes_world(xy)
         lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
         agents, n = self.agents(ego, t)
@@ -234,11 +278,10 @@ class Perception:
             a_len[:k], a_wid[:k], a_mass[:k] = m[:, 5], m[:, 6], m[:, 7]
             a_kind[:k] = m[:, 8].astype(np.int64)
             a_mask[:k] = True
-        s_ego, lat = self.route.project(xy)
         goal = world_to_local(ego, self.route.point(s_ego + self.radius))
         scene = Scene(
             lane_xy=lane_xy, lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
-            lane_speed=lw["speed"].copy(), lane_mask=lw["mask"].copy(),
+            lane_speed=self.route_speed(lw, s_ego), lane_mask=lw["mask"].copy(),
             agent_xy=a_xy, agent_vel=a_vel, agent_heading=a_head, agent_length=a_len,
             agent_width=a_wid, agent_mass=a_mass, agent_kind=a_kind, agent_mask=a_mask,
             goal_xy=np.asarray(goal, dtype=np.float64), ego_v=np.asarray(ego.v, np.float64),
