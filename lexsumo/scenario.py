@@ -32,23 +32,29 @@ Schema (defaults in brackets)::
                 ["freeze"] | "continue" (keep walking the same heading)
     [expected]  free-form table for golden tests and docs
 
-The network is read once (plain XML, no SUMO import) to check that route edges
-exist and connect, that the ego's depart lane admits its vClass and that
-jaywalker lanes exist. This module must not import libsumo, traci or sumolib.
+The network is read once (plain XML, no SUMO import; ``lexsumo.net_index``) to
+check that route edges exist and connect, that the ego's depart lane admits its
+vClass and that jaywalker lanes exist. The typed table reads and their one-line
+errors are ``lexsumo.toml_checks``. This module must not import libsumo, traci or
+sumolib.
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
-import gzip
-import math
 import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
+
+# imported under the private names this module has always used for them
+from lexsumo.net_index import NetIndex as _NetIndex
+from lexsumo.net_index import allows as _allows
+from lexsumo.net_index import net_index as _net_index
+from lexsumo.toml_checks import Checker as _Checker
+from lexsumo.toml_checks import resolve_file as _resolve
 
 AFTER_CHOICES = ("freeze", "continue")
 
@@ -173,179 +179,7 @@ class Scenario:
         return self.begin + self.duration
 
 
-# --------------------------------------------------------------------------- helpers
-
-
-class _Checker:
-    """Typed reads from one TOML table with errors naming the file and dotted key."""
-
-    def __init__(self, file: str | Path, prefix: str, table: Any, valid: tuple[str, ...] | None):
-        self.file = str(file)
-        self.prefix = prefix
-        if not isinstance(table, dict):
-            raise self.error_for(prefix, "must be a table", table)
-        self.table = table
-        if valid is not None:
-            for key in table:
-                if key not in valid:
-                    raise ValueError(
-                        f"{self.file}: unknown key '{self.key(key)}' (valid: {', '.join(valid)})"
-                    )
-
-    def key(self, name: str) -> str:
-        return f"{self.prefix}.{name}" if self.prefix else name
-
-    def error_for(self, key: str, expected: str, got: Any) -> ValueError:
-        return ValueError(f"{self.file}: key '{key}' {expected}, got {_show(got)}")
-
-    def error(self, name: str, expected: str, got: Any) -> ValueError:
-        return self.error_for(self.key(name), expected, got)
-
-    def has(self, name: str) -> bool:
-        return name in self.table
-
-    def required(self, name: str) -> Any:
-        if name not in self.table:
-            raise ValueError(f"{self.file}: missing key '{self.key(name)}'")
-        return self.table[name]
-
-    def string(self, name: str, default: str | None = None, *, nonempty: bool = True) -> str:
-        value = self.table.get(name, default) if default is not None else self.required(name)
-        if not isinstance(value, str) or (nonempty and not value.strip()):
-            expected = "must be a non-empty string" if nonempty else "must be a string"
-            raise self.error(name, expected, value)
-        return value
-
-    def number(
-        self,
-        name: str,
-        default: float | None = None,
-        *,
-        minimum: float | None = None,
-        positive: bool = False,
-    ) -> float:
-        value = self.table.get(name, default) if default is not None else self.required(name)
-        ok = isinstance(value, int | float) and not isinstance(value, bool)
-        ok = ok and math.isfinite(value)
-        if positive:
-            ok = ok and value > 0
-            expected = "must be a positive number"
-        elif minimum is not None:
-            ok = ok and value >= minimum
-            expected = f"must be a number >= {minimum:g}"
-        else:
-            expected = "must be a number"
-        if not ok:
-            raise self.error(name, expected, value)
-        return float(value)
-
-    def integer(self, name: str, default: int | None = None, *, minimum: int = 0) -> int:
-        value = self.table.get(name, default) if default is not None else self.required(name)
-        if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
-            raise self.error(name, f"must be an integer >= {minimum}", value)
-        return int(value)
-
-    def boolean(self, name: str, default: bool) -> bool:
-        value = self.table.get(name, default)
-        if not isinstance(value, bool):
-            raise self.error(name, "must be true or false", value)
-        return value
-
-    def strings(self, name: str) -> list[str]:
-        value = self.table.get(name, [])
-        if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
-            raise self.error(name, "must be a list of non-empty strings", value)
-        return list(value)
-
-
-def _show(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, str):
-        return repr(value)
-    if isinstance(value, dict):
-        return "a table"
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
-# ------------------------------------------------------------------ network index
-
-
-@dataclass(frozen=True)
-class _NetIndex:
-    """What validation needs from a .net.xml: lanes, their permissions, connections."""
-
-    lanes: dict[str, tuple[float, tuple[str, ...] | None, tuple[str, ...]]]  # len, allow, disallow
-    edges: dict[str, tuple[str, ...]]  # normal edge id -> its lane ids by index
-    succ: dict[str, frozenset[str]]  # edge -> edges reachable over one connection
-
-
-@lru_cache(maxsize=16)
-def _net_index(path: str, mtime: float) -> _NetIndex:
-    """Parse a SUMO network (plain or gzipped XML) once per file version."""
-    del mtime  # part of the cache key only
-    opener = gzip.open if path.endswith(".gz") else open
-    lanes: dict[str, tuple[float, tuple[str, ...] | None, tuple[str, ...]]] = {}
-    edges: dict[str, list[str]] = {}
-    succ: dict[str, set[str]] = {}
-    with opener(path, "rb") as fh:
-        current_edge: str | None = None
-        for event, elem in ET.iterparse(fh, events=("start", "end")):
-            tag = elem.tag
-            if event == "start":
-                if tag == "edge":
-                    fn = elem.get("function", "normal")
-                    current_edge = elem.get("id") if fn == "normal" else None
-                    if current_edge is not None:
-                        edges[current_edge] = []
-                elif tag == "lane":
-                    allow = elem.get("allow")
-                    lanes[elem.get("id", "")] = (
-                        float(elem.get("length", "0")),
-                        tuple(allow.split()) if allow is not None else None,
-                        tuple(elem.get("disallow", "").split()),
-                    )
-                    if current_edge is not None:
-                        edges[current_edge].append(elem.get("id", ""))
-                elif tag == "connection":
-                    succ.setdefault(elem.get("from", ""), set()).add(elem.get("to", ""))
-            else:
-                if tag == "edge":
-                    current_edge = None
-                if tag in ("edge", "connection", "junction", "tlLogic"):
-                    elem.clear()
-    if not edges:
-        raise ValueError("no edges")
-    return _NetIndex(
-        lanes=lanes,
-        edges={k: tuple(v) for k, v in edges.items()},
-        succ={k: frozenset(v) for k, v in succ.items()},
-    )
-
-
-def _allows(entry: tuple[float, tuple[str, ...] | None, tuple[str, ...]], vclass: str) -> bool:
-    _, allow, disallow = entry
-    if allow is not None and "all" not in allow:
-        return vclass in allow
-    return vclass not in disallow and "all" not in disallow
-
-
 # -------------------------------------------------------------------------- loading
-
-
-def _resolve(base: Path, file: Path, key: str, value: str, suffixes: tuple[str, ...]) -> Path:
-    path = Path(value)
-    if not path.is_absolute():
-        path = base / path
-    path = path.resolve()
-    if not path.is_file():
-        raise ValueError(f"{file}: key '{key}' names a file that does not exist: {value!r}")
-    if suffixes and not path.name.endswith(suffixes):
-        raise ValueError(
-            f"{file}: key '{key}' must name a {' or '.join(suffixes)} file, got {value!r}"
-        )
-    return path
 
 
 def _lane_point(file: Path, prefix: str, value: Any, net: _NetIndex) -> LanePoint:
