@@ -37,17 +37,23 @@ from typing import Any
 import numpy as np
 
 from lexsumo.scene import EgoState, world_to_local
+from lexsumo.sumo.kinematics import (  # noqa: F401 - re-exported (public names of this module)
+    _vehicle_params,
+    bicycle_step,
+    make_integrator,
+)
 from lexsumo.sumo.network import NetworkGeometry, RoutePath, load_network
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perception, angle_from_yaw, footprints_overlap, yaw_from_angle
+from lexsumo.sumo.routekeep import (  # noqa: F401 - re-exported (public names of this module)
+    EXTEND_AHEAD,
+    MAX_ROUTE_TURN,
+    RouteExtender,
+)
 
 KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exact pose / off-road
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
 OFF_ROUTE_LAT = 30.0  # m from the route centreline: the ego has left its route (a fault)
-EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on
-MAX_ROUTE_TURN = 1.2  # rad: sharper turns (and U-turns) are not taken by route extensions;
-# OSM junction turns are tighter than the bicycle's ~5 m turning radius and the Scene
-# has no junction area, so the min-rank decision there is to stop (see docs/SUMO.md)
 COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
 STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line
 STOP_WALL_WIDTH = 3.0  # m
@@ -74,46 +80,6 @@ def make_planner(planner: Any) -> Any:
     return Planner(planner)
 
 
-def _vehicle_params(planner: Any) -> Any:
-    from lexsumo.dynamics import VehicleParams
-
-    for obj in (planner, getattr(planner, "config", None)):
-        for name in ("params", "vehicle"):
-            p = getattr(obj, name, None)
-            if isinstance(p, VehicleParams):
-                return p
-            if isinstance(p, dict):
-                return VehicleParams.from_dict(p)
-    return VehicleParams()
-
-
-def bicycle_step(s: np.ndarray, a: float, delta: float, dt: float, params: Any) -> np.ndarray:
-    """``lexsumo.dynamics.step`` in plain numpy (same exact integration, ~20x cheaper
-    per call than a jitted JAX call): state ``s (4,)`` after holding ``(a, δ)`` for dt."""
-    from lexsumo.dynamics import _A_EPS
-
-    x, y, yaw, v0 = (float(c) for c in s)
-    vmax = params.v_max
-
-    def g(w: float) -> float:  # antiderivative of clip(w, 0, v_max)
-        if w <= 0.0:
-            return 0.0
-        return 0.5 * w * w if w <= vmax else 0.5 * vmax * vmax + vmax * (w - vmax)
-
-    v1 = v0 + a * dt
-    small = abs(a) < _A_EPS
-    dist = min(max(v0 + 0.5 * a * dt, 0.0), vmax) * dt if small else (g(v1) - g(v0)) / a
-    beta = math.atan(params.l_r / (params.l_f + params.l_r) * math.tan(delta))
-    dyaw = math.sin(beta) / params.l_r * dist
-    chord = dist * float(np.sinc(dyaw / (2.0 * math.pi)))
-    ang = yaw + beta + 0.5 * dyaw
-    return np.array([x + chord * math.cos(ang), y + chord * math.sin(ang), yaw + dyaw,
-                     min(max(v1, 0.0), vmax)])
-
-
-def make_integrator(params: Any, dt: float) -> Any:
-    """``f(state (4,), u (2,)) -> state (4,)``: exact bicycle step over ``dt`` s."""
-    return lambda s, u: bicycle_step(s, float(u[0]), float(u[1]), float(dt), params)
 
 
 class EgoController:
@@ -205,7 +171,7 @@ class EgoController:
         self._prev: Any = None  # sumo method: (t, state, perceived, collision)
         self._present = False
         self._pending_move = False
-        self._n_ext = 0
+        self._extender = RouteExtender(sumo_module, self.net, ego_id, vclass)
         self._since_plan = 0
 
     # ---------------------------------------------------------------- takeover
@@ -263,74 +229,17 @@ class EgoController:
         self.takeover_at = t
 
     def _maybe_extend(self) -> None:
-        """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``).
-
-        SUMO's router (``simulation.findRoute``) from the ego's current edge to a main
-        road 200-2000 m ahead, nearest the network's centre first, without U-turns, replaces the
-        route's tail, so a demand route that ends at the network's fringe is diverted
-        before its dead end; failing that, the straightest permitted successor edges are
-        appended. The route up to the current edge is kept, so ``route_s`` continues."""
+        """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``): see
+        :meth:`lexsumo.sumo.routekeep.RouteExtender.extend`."""
         if not self.extend_route or self.route is None:
             return
-        if self.route.length - self.route._last_s >= EXTEND_AHEAD:
+        route = self._extender.extend(self.route, self.state)
+        if route is None:
             return
-        v = self.sumo.vehicle
-        cur = v.getRoadID(self.ego_id)
-        if cur.startswith(":") or cur not in self.route.edges:
-            return  # SUMO refuses a new route on a junction-internal lane: next step
-        k = len(self.route.edges) - 1 - self.route.edges[::-1].index(cur)
-        tail = self._routed_tail(cur)
-        if tail:
-            edges = self.route.edges[:k] + tail
-        else:
-            edges = list(self.route.edges)
-            while True:
-                nxt = self.net.straightest_next(edges[-1], self.vclass)
-                if nxt is None or len(edges) - k > 50:
-                    break
-                edges.append(nxt)
-                probe = RoutePath(self.net, edges, self.route.lane_k, self.vclass)
-                if probe.length - self.route._last_s >= EXTEND_AHEAD:
-                    break
-        if edges == self.route.edges:
-            return
-        v.setRoute(self.ego_id, edges[k:])
-        self.route = RoutePath(self.net, edges, self.route.lane_k, self.vclass,
-                               last_s=self.route._last_s)
+        self.route = route
         assert self.perception is not None
         self.perception.route = self.route
         self.perception.route_changed()
-
-    def _routed_tail(self, cur: str) -> list[str]:
-        """Edges from ``cur`` to a main road ahead, by SUMO's router ([] if none)."""
-        assert self.state is not None
-        p = np.array([self.state.x, self.state.y])
-        h = np.array([math.cos(self.state.yaw), math.sin(self.state.yaw)])
-        centre = self.net.seg[:, :2].mean(axis=0) if len(self.net.seg) else p
-        cands = [(float(np.hypot(*(q - centre))), e) for e, q in self.net.main_roads(self.vclass)
-                 if 200.0 <= float(np.hypot(*(q - p))) <= 2000.0
-                 and float(np.dot(q - p, h)) > 0.0 and e != cur]
-        # targets near the network's centre first: routes there stay inside the network
-        cands = [e for _, e in sorted(cands)]
-        if not cands:
-            return []
-        start = self._n_ext % min(len(cands), 3)
-        self._n_ext += 1
-        for e in (cands[start:] + cands[:start])[:40]:
-            try:
-                edges = list(self.sumo.simulation.findRoute(cur, e).edges)
-            except Exception:  # noqa: BLE001 - unreachable target
-                continue
-            if len(edges) >= 2 and edges[0] == cur:
-                try:
-                    self.net.check_route(edges)
-                except ValueError:
-                    continue
-                if max(self.net.turn(a, b) for a, b in zip(edges[:-1], edges[1:],
-                                                         strict=False)) > MAX_ROUTE_TURN:
-                    continue  # no U-turns: the ego cannot turn on the spot
-                return edges
-        return []
 
     # -------------------------------------------------------------------- step
     def step(self) -> dict | None:
