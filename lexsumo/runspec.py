@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from lexsumo.solvers import METHODS
+
 SUMO_METHOD = "sumo"
 AUTO_SEARCH_S = 3600.0  # s after --begin within which `--ego auto` must find a car
 
@@ -49,6 +51,9 @@ class RunSpec:
 def _planner_dict(planner: dict[str, Any], method: str | None, seed: int,
                   length: float | None = None, width: float | None = None) -> dict[str, Any]:
     d = dict(planner)
+    if method and method != SUMO_METHOD and method not in METHODS:
+        raise ValueError(f"method: unknown {method!r}; valid: {', '.join(METHODS)}, "
+                         f"{SUMO_METHOD}")
     if method and method != SUMO_METHOD:
         d["method"] = method
     d.setdefault("seed", seed)
