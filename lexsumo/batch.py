@@ -108,16 +108,22 @@ def load_runner(dotted: str) -> Callable[..., Any]:
     return fn
 
 
+def _read_json(path: Path) -> dict[str, Any]:
+    """The JSON object in ``path``, or {} if the file is missing or unreadable."""
+    if not path.is_file():
+        return {}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except ValueError:
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
 def _finish_run_json(tmp: Path, task: RunTask, result: Any, error: BaseException | None,
                      tb: str, wall_s: float) -> dict[str, Any]:
     """Complete ``tmp/run.json`` (the runner's, or a new one) with the batch's metadata."""
     path = tmp / "run.json"
-    data: dict[str, Any] = {}
-    if path.is_file():
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except ValueError:
-            data = {}
+    data = _read_json(path)
     if not data and isinstance(result, dict):
         data = dict(result)
     data.setdefault("scenario", task.scenario)
@@ -237,12 +243,7 @@ def plan_batch(spec: BatchSpec, out_dir: Path, resume: bool, retry_failed: bool 
 
 def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any]) -> None:
     path = out_dir / "batch.json"
-    old: dict[str, Any] = {}
-    if path.is_file():
-        try:
-            old = json.loads(path.read_text(encoding="utf-8"))
-        except ValueError:
-            old = {}
+    old = _read_json(path)
     runs_dir = out_dir / RUNS
     runs = []
     for t in spec.runs:

@@ -40,8 +40,7 @@ import numpy as np
 
 import lexsumo.rules  # noqa: F401  (registers the driving rules)
 from lexsumo.dynamics import VehicleParams, input_bounds, rollout_fine
-from lexsumo.rulebook import _REGISTRY as _RULE_FACTORIES
-from lexsumo.rulebook import RANK_TOL, Rule, Rulebook, get_rule
+from lexsumo.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_factory
 from lexsumo.rules.driving import PAPER_RULES
 from lexsumo.scene import Scene
 from lexsumo.solvers import METHODS, make_solver
@@ -313,7 +312,7 @@ def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
     scale = spec.get("scale", 1.0)
     if not isinstance(scale, int | float) or not np.isfinite(scale) or scale <= 0:
         raise ValueError(f"planner.rules[{name!r}].scale: expected a number > 0, got {scale!r}")
-    factory = _RULE_FACTORIES.get(name)
+    factory = rule_factory(name)
     if factory is not None:
         try:
             sig = inspect.signature(factory).parameters

@@ -276,6 +276,11 @@ def rule_names() -> list[str]:
     return sorted(_REGISTRY)
 
 
+def rule_factory(name: str) -> Callable[..., Callable[..., Any]] | None:
+    """The registered factory of ``name`` (for introspecting its parameters), or None."""
+    return _REGISTRY.get(name)
+
+
 def get_rule(name: str, **params: Any) -> Rule:
     """Build ``Rule(name, factory(**params))`` from the registry.
 
