@@ -11,7 +11,7 @@ from lexsumo import _config  # noqa: F401  (float64 before any JAX array exists)
 
 __version__ = "0.1.0"
 
-from lexsumo.rulebook import (  # noqa: E402
+from lexsumo.core.rulebook import (  # noqa: E402
     RANK_TOL,
     Rule,
     Rulebook,
@@ -19,7 +19,7 @@ from lexsumo.rulebook import (  # noqa: E402
     register_rule,
     rule_names,
 )
-from lexsumo.solvers import METHODS, Solver, SolveResult, make_solver, solve  # noqa: E402
+from lexsumo.core.solvers import METHODS, Solver, SolveResult, make_solver, solve  # noqa: E402
 
 __all__ = [
     "METHODS",

@@ -1,6 +1,6 @@
 """Shared pieces of the batch tests: spec files, the run function, result comparison.
 
-``RUNNER`` is the real ``lexsumo.simulate:run`` unless ``LEXSUMO_TEST_BATCH_RUNNER``
+``RUNNER`` is the real ``lexsumo.run.loop:run`` unless ``LEXSUMO_TEST_BATCH_RUNNER``
 names another (``_fake_runner:run`` while the simulator is being built).
 """
 
@@ -20,7 +20,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).resolve().parent
 SCENARIOS = ROOT / "scenarios"
-RUNNER = os.environ.get("LEXSUMO_TEST_BATCH_RUNNER", "lexsumo.simulate:run")
+RUNNER = os.environ.get("LEXSUMO_TEST_BATCH_RUNNER", "lexsumo.run.loop:run")
 TIMING_COLUMNS = ("plan_ms",)  # wall-clock measurements: not part of a run's result
 
 
@@ -47,7 +47,7 @@ def sumo_spec(path: Path, duration: float = 2.0) -> Path:
 
 def expected_ids(spec: Path) -> list[str]:
     """The run ids of a spec, sorted."""
-    from lexsumo.batch_spec import load_spec
+    from lexsumo.batch.spec import load_spec
 
     return sorted(t.run_id for t in load_spec(spec).runs)
 
@@ -55,7 +55,7 @@ def expected_ids(spec: Path) -> list[str]:
 @functools.lru_cache(maxsize=1)
 def local_batch() -> tuple[Path, Any]:
     """The 8-run batch with 2 local workers (run once per test session)."""
-    from lexsumo.batch import run_batch
+    from lexsumo.batch.runner import run_batch
 
     root = Path(tempfile.mkdtemp(prefix="lexsumo-batch-local-"))
     spec = eight_run_spec(root / "spec.toml")

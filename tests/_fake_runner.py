@@ -1,4 +1,4 @@
-"""A stand-in for ``lexsumo.simulate.run`` writing the same files (tests of the batch layer).
+"""A stand-in for ``lexsumo.run.loop.run`` writing the same files (tests of the batch layer).
 
 Deterministic in (scenario file, method, seed, overrides); no SUMO, no JAX.
 """

@@ -28,7 +28,7 @@ RUNS = {
 
 def write_run(run_dir: Path, run_id: str, method: str, seed: int, r1, r2, rank, coll, plan,
               scenario: str = "s") -> None:
-    """Write one run directory like ``lexsumo.batch`` would."""
+    """Write one run directory like ``lexsumo.batch.runner`` would."""
     run_dir.mkdir(parents=True)
     n = len(r1)
     t = np.arange(n) * 0.1

@@ -42,7 +42,7 @@ class StubPlanner:
     rule_names = RULES
 
     def __init__(self, speed: float | None = None, target_lat: float = 0.0) -> None:
-        from lexsumo.dynamics import VehicleParams
+        from lexsumo.driving.dynamics import VehicleParams
 
         self.config = _StubConfig(vehicle=VehicleParams())
         self.speed = speed

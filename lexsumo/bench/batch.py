@@ -36,8 +36,8 @@ def _spec(path: Path, quick: bool) -> Path:
 
 def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list[dict[str, Any]]:
     """Run the fixed batch with each worker count; one row per count (best of the reps)."""
-    from lexsumo.batch import run_batch
-    from lexsumo.batch_spec import load_spec, parse_spec
+    from lexsumo.batch.runner import run_batch
+    from lexsumo.batch.spec import load_spec, parse_spec
 
     root = Path(tempfile.mkdtemp(prefix="lexsumo-bench-batch-"))
     rows: list[dict[str, Any]] = []

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.offline import (
+from lexsumo.driving.cases import (
     CASES,
     case_planner_config,
     closed_loop,
@@ -29,8 +29,8 @@ from lexsumo.offline import (
     pedestrian,
     perceive,
 )
-from lexsumo.planner import Planner
-from lexsumo.scene import KIND_VEHICLE
+from lexsumo.driving.planner import Planner
+from lexsumo.driving.scene import KIND_VEHICLE
 
 METHODS = ("time-scale", "central-path", "dws")
 

@@ -14,7 +14,7 @@ from typing import Any, NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
-from lexsumo.rulebook import Rule, Rulebook
+from lexsumo.core.rulebook import Rule, Rulebook
 
 
 @dataclass

@@ -35,8 +35,7 @@ CASES = [
 def measure(scenario: str, method: str, replan_every: int, duration: float,
             out: Path) -> dict:
     """One warm-up and one measured run; the bench row."""
-    from lexsumo import simulate
-
+    from lexsumo.run import loop as simulate
     path = ROOT / "scenarios" / f"{scenario}.toml"
     simulate.run(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
                  overrides={"scenario.duration": duration})

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from lexsumo.bench.problems import Case, all_cases
-from lexsumo.solvers import make_solver
+from lexsumo.core.solvers import make_solver
 
 CONFIGS: list[tuple[str, str, dict[str, Any]]] = [
     ("time-scale", "geometric", {}),

@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.scene import EgoState, world_to_local
+from lexsumo.driving.scene import EgoState, world_to_local
 from lexsumo.sumo.kinematics import (  # noqa: F401 - re-exported (public names of this module)
     _vehicle_params,
     bicycle_step,
@@ -71,7 +71,7 @@ def make_planner(planner: Any) -> Any:
     """A Planner from a Planner, a PlannerConfig, a ``[planner]`` dict or None."""
     if hasattr(planner, "plan") and hasattr(planner, "evaluate_motion"):
         return planner
-    from lexsumo.planner import Planner, PlannerConfig
+    from lexsumo.driving.planner import Planner, PlannerConfig
 
     if planner is None:
         planner = {}
@@ -87,7 +87,7 @@ class EgoController:
 
     Args:
         ego_id: SUMO vehicle id.
-        planner: a ``lexsumo.planner.Planner``, a ``PlannerConfig``, a ``[planner]`` dict
+        planner: a ``lexsumo.driving.planner.Planner``, a ``PlannerConfig``, a ``[planner]`` dict
             or None (defaults). With ``method="sumo"`` only its rules are used.
         sumo_module: the ``libsumo`` or ``traci`` module driving the simulation.
         network: the ``.net.xml`` (default: SUMO's ``net-file`` option).

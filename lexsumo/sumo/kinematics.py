@@ -1,6 +1,6 @@
 """The ego's own motion in the SUMO loop: vehicle parameters and the bicycle integrator.
 
-``bicycle_step`` is ``lexsumo.dynamics.step`` in plain numpy, used by
+``bicycle_step`` is ``lexsumo.driving.dynamics.step`` in plain numpy, used by
 :class:`lexsumo.sumo.controller.EgoController` once per SUMO step.
 """
 
@@ -13,7 +13,7 @@ import numpy as np
 
 
 def _vehicle_params(planner: Any) -> Any:
-    from lexsumo.dynamics import VehicleParams
+    from lexsumo.driving.dynamics import VehicleParams
 
     for obj in (planner, getattr(planner, "config", None)):
         for name in ("params", "vehicle"):
@@ -26,9 +26,9 @@ def _vehicle_params(planner: Any) -> Any:
 
 
 def bicycle_step(s: np.ndarray, a: float, delta: float, dt: float, params: Any) -> np.ndarray:
-    """``lexsumo.dynamics.step`` in plain numpy (same exact integration, ~20x cheaper
+    """``lexsumo.driving.dynamics.step`` in plain numpy (same exact integration, ~20x cheaper
     per call than a jitted JAX call): state ``s (4,)`` after holding ``(a, δ)`` for dt."""
-    from lexsumo.dynamics import _A_EPS
+    from lexsumo.driving.dynamics import _A_EPS
 
     x, y, yaw, v0 = (float(c) for c in s)
     vmax = params.v_max

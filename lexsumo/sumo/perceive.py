@@ -1,4 +1,4 @@
-"""Perception: SUMO state around the ego -> local-frame :class:`lexsumo.scene.Scene`.
+"""Perception: SUMO state around the ego -> local-frame :class:`lexsumo.driving.scene.Scene`.
 
 Lanes come from the cached sumolib geometry (:mod:`lexsumo.sumo.network`), never
 from SUMO calls; agents come from two context subscriptions on the ego (vehicles
@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.scene import (
+from lexsumo.driving.scene import (
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
     LANE_POINTS,

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.scene import EgoState
+from lexsumo.driving.scene import EgoState
 from lexsumo.sumo.network import NetworkGeometry, RoutePath
 
 EXTEND_AHEAD = 150.0  # m of route kept ahead of the ego when extend_route is on

@@ -1,0 +1,1 @@
+"""Batches of runs: spec (validated before any run starts), runner, backends (local, Ray)."""

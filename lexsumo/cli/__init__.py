@@ -1,0 +1,1 @@
+"""The ``lexsumo`` command line: run | batch | report | bench | figures."""

@@ -1,0 +1,74 @@
+"""``lexsumo batch SPEC.toml --out DIR [--workers N] [--backend local|ray] [--address HOST:PORT]
+[--resume]``: run a batch spec (see ``lexsumo.batch.spec``) and print a summary.
+
+Exit status: 0 when every run is ok, 1 when some run failed (recorded in its run.json),
+2 for bad input, 130 when interrupted (finished runs are kept; continue with --resume).
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+from typing import Any
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}")
+    return value
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register ``lexsumo batch``."""
+    p = sub.add_parser("batch", help="run scenarios x methods x seeds (local processes or Ray)",
+                       description=__doc__.splitlines()[0])
+    p.add_argument("spec", metavar="SPEC.toml", help="batch spec file")
+    p.add_argument("--out", "-o", required=True, metavar="DIR", help="batch output directory")
+    p.add_argument("--workers", type=_positive_int, default=None,
+                   help="local worker processes (default: CPU count)")
+    p.add_argument("--backend", choices=("local", "ray"), default="local")
+    p.add_argument("--address", metavar="HOST:PORT", default=None,
+                   help="Ray cluster to submit to (default: start a local one)")
+    p.add_argument("--resume", action="store_true",
+                   help="skip complete runs in DIR, redo incomplete ones")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="with --resume, also redo runs recorded as failed")
+    p.add_argument("--reuse-workers", action="store_true",
+                   help="run several simulations per worker process (faster start-up; "
+                        "only if the run function is safe to call repeatedly)")
+    p.add_argument("--runner", metavar="MODULE:FUNC", default=None,
+                   help="run function replacing the spec's (default lexsumo.run.loop:run)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def _sigterm(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the batch; see the module docstring for the exit status."""
+    from lexsumo.batch.runner import run_batch
+    from lexsumo.batch.spec import load_spec
+
+    if args.address and args.backend != "ray":
+        raise ValueError("--address: only with --backend ray")
+    if args.retry_failed and not args.resume:
+        raise ValueError("--retry-failed: only with --resume")
+    spec = load_spec(args.spec)
+    old = signal.signal(signal.SIGTERM, _sigterm)
+    try:
+        res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
+                        address=args.address, resume=args.resume, runner=args.runner,
+                        progress=not args.no_progress, retry_failed=args.retry_failed,
+                        isolate=not args.reuse_workers)
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    print(res.summary())
+    sys.stdout.flush()
+    return 1 if res.failed else 0

@@ -1,0 +1,105 @@
+"""``lexsumo run``: one closed-loop SUMO run -> DIR/steps.parquet, run.json, fcd.xml.
+
+    lexsumo run SCENARIO.toml [--method M] [--seed S] [--out DIR] [--gui] [--quiet]
+    lexsumo run -c FILE.sumocfg --ego ID|auto [--begin T] [--duration D] [--method M] [--out DIR]
+
+Bad input (missing/broken network, unknown ego, malformed TOML, unknown key or rule,
+negative duration, ...) raises ValueError: one line on stderr, exit code 2. A run that
+fails mid-way (SUMO error, ego lost) still writes its rows and run.json and exits 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="run one scenario (TOML) or an existing .sumocfg in SUMO",
+                       description=__doc__.splitlines()[0])
+    p.add_argument("scenario", nargs="?", help="scenario TOML file")
+    p.add_argument("-c", "--sumocfg", metavar="FILE", help="an existing SUMO configuration")
+    p.add_argument("--ego", help="vehicle id to take over, or 'auto' (with -c)")
+    p.add_argument("--begin", type=float, default=0.0,
+                   help="with -c: take over at/after this time, s (default 0)")
+    p.add_argument("--duration", type=float, default=None,
+                   help="s simulated after takeover (-c, default 60) or scenario.duration")
+    p.add_argument("--method", help="planner method, or 'sumo' (SUMO drives, rules evaluated)")
+    p.add_argument("--seed", type=int, help="SUMO and planner seed")
+    p.add_argument("--out", metavar="DIR", help="output directory (default runs/<name>)")
+    p.add_argument("--radius", type=float, default=None, help="perception radius, m")
+    p.add_argument("--replan-every", type=int, default=None, metavar="K",
+                   help="plan every K SUMO steps (default: every planner.dt, i.e. 0.5 s, "
+                        "plus an immediate re-plan when the stored plan breaks a rule)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scenario key, e.g. planner.starts=4 (repeatable)")
+    p.add_argument("--gui", action="store_true", help="run sumo-gui (through traci)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
+    p.set_defaults(func=run)
+
+
+def _parse_set(items: list[str]) -> dict:
+    out = {}
+    for it in items:
+        if "=" not in it:
+            raise ValueError(f"--set: expected KEY=VALUE, got {it!r}")
+        k, v = it.split("=", 1)
+        try:
+            out[k.strip()] = json.loads(v)
+        except json.JSONDecodeError:
+            out[k.strip()] = v
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from lexsumo.run import loop as simulate
+    if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
+        raise ValueError(f"--duration must be a positive number of seconds, got {args.duration:g}")
+    if args.replan_every is not None and args.replan_every < 1:
+        raise ValueError(f"--replan-every must be >= 1, got {args.replan_every}")
+    progress = not args.quiet and not os.environ.get("CI") and sys.stderr.isatty()
+    if args.sumocfg:
+        if args.scenario:
+            raise ValueError("give either SCENARIO.toml or -c FILE.sumocfg, not both")
+        if not args.ego:
+            raise ValueError("-c needs --ego ID or --ego auto")
+        out = Path(args.out or Path("runs") / Path(args.sumocfg).stem)
+        res = simulate.run_sumocfg(
+            args.sumocfg, ego=args.ego, begin=args.begin,
+            duration=60.0 if args.duration is None else args.duration,
+            method=args.method, seed=args.seed, out_dir=out,
+            radius=60.0 if args.radius is None else args.radius, quiet=args.quiet,
+            progress=progress, gui=args.gui, replan_every=args.replan_every)
+    else:
+        if not args.scenario:
+            raise ValueError("give a scenario TOML file or -c FILE.sumocfg --ego ID|auto")
+        if args.ego:
+            raise ValueError("--ego only applies with -c FILE.sumocfg")
+        overrides = _parse_set(args.set)
+        if args.duration is not None:
+            overrides["scenario.duration"] = args.duration
+        if args.radius is not None:
+            overrides["perception.radius"] = args.radius
+        from lexsumo.run.scenario import load_scenario
+
+        scn = load_scenario(args.scenario)
+        out = Path(args.out or Path("runs") / scn.name)
+        res = simulate.run(scn, method=args.method, seed=args.seed, out_dir=out,
+                           overrides=overrides or None, quiet=args.quiet, progress=progress,
+                           gui=args.gui, replan_every=args.replan_every)
+    if not args.quiet:
+        s = res["summary"]
+        rf = s.get("realtime_factor") or 0.0
+        print(f"{res['scenario']} [{res['method']}] ego={res['ego']}: {res['end_reason']} "
+              f"after {s['steps']} steps ({s['sim_s']:.1f} s simulated, {rf:.1f}x real time), "
+              f"collision={s['collision']}, max violations "
+              + ", ".join(f"{k}={v:.3g}" for k, v in s["violation_max"].items())
+              + f" -> {out}")
+    if res["status"] != "ok":
+        print(f"lexsumo run: run failed: {res['end_reason']}: {res['error']}", file=sys.stderr)
+        return 1
+    return 0

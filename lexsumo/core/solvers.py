@@ -1,0 +1,388 @@
+"""Solvers behind one interface: ``solve`` and ``make_solver`` (generic core).
+
+Methods (``METHODS``):
+  * ``"time-scale"`` (default; paper Algorithm 2): one projected steepest-descent step
+    (``k`` steps) on the normalised candidate ``Σ λ^(-i) L_i`` per λ update
+    λ ← min(ρλ, λ_max); ``schedule="adaptive"`` raises λ only when progress stalls.
+  * ``"central-path"`` (Algorithm 1): descend to stationarity (σ < gtol or
+    ``inner_max`` steps) at each λ, then λ ← ρλ, warm-started.
+  * ``"preemptive"``: N sequential scipy SLSQP solves (``lexsumo.core.preemptive``).
+  * ``"weighted-sum"``: descent on ``Σ w_j L_j`` (``weights`` per level, default 1).
+  * ``"dws"``: descent on ``-R(ρ)``, the DWS reward of Veer et al. (``lexsumo.core.scalarise``).
+
+Line search, schedules and termination conditions: see ``lexsumo.core.descent``.
+
+Scaling (option ``scale``, default "box"): the descent runs in z = (x - lo) / (hi - lo)
+for every coordinate with a finite box (z = x otherwise), a diagonal preconditioner
+that makes steepest descent independent of the variables' units (e.g. m/s² vs rad);
+``step0``, ``step_max`` and ``xtol`` are then in units of the box width.
+
+Options (defaults; see ``OPTIONS`` per method): lam0 = 1, rho (time-scale 1.5,
+central-path 4), lam_max = 1e8, k = 1, k_max = 10, inner_max = 50, max_iter
+(time-scale 100, central-path 2000, weighted-sum/dws 300), gtol = 1e-6, xtol = 1e-9,
+step0 = 1, step_max = 1e3, step_rule = "bb", grow = 2, beta = 0.5, c1 = 1e-4, max_ls
+(4 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
+(dws), tol = RANK_TOL (multi-start selection), start_scale = 1, history = False.
+
+Multi-start: with ``starts=K`` start 0 is x0 (clipped to the bounds; a ``Solver`` also
+takes ``x0 (m, n)``, m <= K: starts 0..m-1) and the remaining starts are drawn from
+``seed``: uniform in [lo, hi] for coordinates with both bounds finite, else ``x0 +
+start_scale · N(0, 1)`` clipped to the bounds (``start_scale`` default 1.0, units of x).
+All K are solved in one jitted call (one after another); the result is the lexicographically best
+start: among starts filter level by level (keep those within ``tol`` of the best value
+at that level), then the lowest objective f, then the lowest start index. Deterministic
+given (x0, bounds, data, seed).
+
+A ``Solver`` is jitted once per (data structure, shapes); calling it again with new
+values of x0/lo/hi/data/seed never recompiles (``solver.n_traces`` counts traces).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, fields
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from lexsumo.core.descent import DescentConfig, descend
+from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
+
+METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
+
+__all__ = ["METHODS", "SolveResult", "Solver", "make_solver", "solve", "select_best"]
+
+_GRAD = ("max_iter", "min_iter", "gtol", "xtol", "step0", "step_max", "step_min", "step_rule",
+         "grow", "beta", "c1", "max_ls", "start_scale", "tol", "history", "scale")
+_LAM = ("lam0", "rho", "lam_max")
+OPTIONS = {
+    "time-scale": _GRAD + _LAM + ("schedule", "k", "k_max"),
+    "central-path": _GRAD + _LAM + ("inner_max",),
+    "weighted-sum": _GRAD + ("weights",),
+    "dws": _GRAD + ("a", "c", "margin"),
+    "preemptive": ("tol_abs", "tol_rel", "maxiter", "start_scale", "tol", "history"),
+}
+DEFAULTS = {
+    "time-scale": {"rho": 1.5, "max_iter": 100, "max_ls": 4, "schedule": "geometric"},
+    "central-path": {"rho": 4.0, "max_iter": 2000, "inner_max": 50},
+    "weighted-sum": {"max_iter": 300},
+    "dws": {"max_iter": 300},
+}
+
+
+@dataclass
+class SolveResult:
+    """Result of a solve. Shapes: n decision size, R rules, N levels, K starts.
+
+    ``x (n,)``, ``violations (R,)`` (rulebook order), ``rank`` (by level, RANK_TOL),
+    ``f`` (objective minimised at the final λ: normalised candidate / weighted sum /
+    -DWS reward), ``iterations`` (descent steps; SLSQP iterations for preemptive),
+    ``lam`` (λ reached; NaN where there is none), ``wall_ms`` (host wall time of the
+    call, including the transfer of results), ``converged`` (see ``lexsumo.core.descent``),
+    ``history`` (None, or dict of arrays ``lam``, ``f``, ``rank`` per iteration of the
+    best start), ``method``, ``best_start``, and per start ``x_all (K, n)``,
+    ``violations_all (K, R)``, ``rank_all (K,)``, ``f_all (K,)``.
+    """
+
+    x: np.ndarray
+    violations: np.ndarray
+    rank: int
+    f: float
+    iterations: int
+    lam: float
+    wall_ms: float
+    converged: bool
+    history: dict[str, np.ndarray] | None
+    method: str
+    best_start: int
+    x_all: np.ndarray
+    violations_all: np.ndarray
+    rank_all: np.ndarray
+    f_all: np.ndarray
+
+
+def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
+    if method not in METHODS:
+        raise ValueError(f"method: unknown {method!r}; expected one of {', '.join(METHODS)}")
+    bad = sorted(set(options) - set(OPTIONS[method]))
+    if bad:
+        raise ValueError(
+            f"method {method!r}: unknown option(s) {bad}; valid: {', '.join(OPTIONS[method])}"
+        )
+    opts = {**DEFAULTS.get(method, {}), **options}
+    pos = {"lam0": 0, "lam_max": 0, "gtol": 0, "xtol": 0, "step0": 0, "step_max": 0, "step_min": 0,
+           "c1": 0, "tol": -1e-300, "start_scale": -1e-300, "tol_abs": -1e-300,
+           "tol_rel": -1e-300, "c": 0, "margin": -np.inf}
+    for key, low in pos.items():
+        if key in opts:
+            v = opts[key]
+            if not isinstance(v, int | float) or not np.isfinite(v) or not v > low:
+                rel = ">= 0" if low < 0 and low > -1 else "> 0"
+                rel = "finite" if low == -np.inf else rel
+                raise ValueError(f"option {key}: expected a number {rel}, got {v!r}")
+    for key in ("rho", "grow"):
+        if key in opts and not (isinstance(opts[key], int | float) and opts[key] > 1):
+            raise ValueError(f"option {key}: expected a number > 1, got {opts[key]!r}")
+    if "beta" in opts and not (isinstance(opts["beta"], float) and 0 < opts["beta"] < 1):
+        raise ValueError(f"option beta: expected a float in (0, 1), got {opts['beta']!r}")
+    if "a" in opts and not (isinstance(opts["a"], int | float) and opts["a"] > 1):
+        raise ValueError(f"option a: expected a number > 1, got {opts['a']!r}")
+    for key in ("max_iter", "min_iter", "max_ls", "k", "k_max", "inner_max", "maxiter"):
+        if key in opts and not (isinstance(opts[key], int) and opts[key] >= 1):
+            raise ValueError(f"option {key}: expected an integer >= 1, got {opts[key]!r}")
+    if opts.get("schedule", "geometric") not in ("geometric", "adaptive"):
+        raise ValueError(
+            f"option schedule: expected 'geometric' or 'adaptive', got {opts['schedule']!r}"
+        )
+    if opts.get("scale", "box") not in ("box", "none"):
+        raise ValueError(f"option scale: expected 'box' or 'none', got {opts['scale']!r}")
+    if opts.get("step_rule", "bb") not in ("bb", "grow"):
+        raise ValueError(f"option step_rule: expected 'bb' or 'grow', got {opts['step_rule']!r}")
+    if "lam0" in opts and opts.get("lam_max", 1e8) < opts["lam0"]:
+        raise ValueError(f"option lam_max: expected >= lam0 = {opts['lam0']}")
+    return opts
+
+
+def _descent_config(rb: Rulebook, method: str, opts: dict[str, Any]) -> DescentConfig:
+    names = {f.name for f in fields(DescentConfig)}
+    kw = {k: v for k, v in opts.items() if k in names}
+    kw["n_levels"] = rb.n_levels
+    kw["history"] = bool(opts.get("history", False))
+    if method == "time-scale":
+        kw.update(objective="candidate", schedule=opts.get("schedule", "geometric"))
+    elif method == "central-path":
+        kw.update(objective="candidate", schedule="central-path")
+    elif method == "weighted-sum":
+        w = opts.get("weights")
+        if w is not None:
+            w = tuple(float(a) for a in np.asarray(w, dtype=float).ravel())
+            if len(w) != rb.n_levels or not all(np.isfinite(w)) or min(w) < 0:
+                raise ValueError(
+                    f"option weights: expected {rb.n_levels} finite weights >= 0, got {w}"
+                )
+        kw.update(objective="weighted-sum", schedule="none", weights=w)
+    else:
+        kw.update(objective="dws", schedule="none", dws_a=float(opts.get("a", 2.0)),
+                  dws_c=float(opts.get("c", 50.0)), dws_margin=float(opts.get("margin", 0.1)))
+    return DescentConfig(**kw)
+
+
+def _as_bounds(n: int, lo: Any, hi: Any) -> tuple[np.ndarray, np.ndarray]:
+    out = []
+    for name, b, fill in (("lo", lo, -np.inf), ("hi", hi, np.inf)):
+        a = np.full(n, fill) if b is None else np.asarray(b, dtype=np.float64)
+        if a.ndim == 0:
+            a = np.full(n, float(a))
+        if a.shape != (n,):
+            raise ValueError(f"bounds {name}: expected shape ({n},) or a scalar, got {a.shape}")
+        if np.isnan(a).any():
+            raise ValueError(f"bounds {name}: contains NaN")
+        out.append(a)
+    bad = np.flatnonzero(out[0] > out[1])
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"bounds: lo[{i}] = {out[0][i]} > hi[{i}] = {out[1][i]}; expected lo<=hi")
+    return out[0], out[1]
+
+
+def _as_x0(n: int, x0: Any, max_rows: int = 1) -> np.ndarray:
+    a = np.asarray(x0, dtype=np.float64)
+    ok = a.shape == (n,) or (max_rows > 1 and a.ndim == 2 and a.shape[1] == n
+                             and 1 <= a.shape[0] <= max_rows)
+    if not ok:
+        more = f" or (m <= {max_rows}, {n})" if max_rows > 1 else ""
+        raise ValueError(f"x0: expected shape ({n},){more}, got {a.shape}")
+    if not np.isfinite(a).all():
+        raise ValueError("x0: expected finite values")
+    return a
+
+
+def _start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
+    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(m, n)``); the others
+    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``)."""
+    x0 = jnp.atleast_2d(x0)
+    m = x0.shape[0]
+    x0c = jnp.clip(x0, lo, hi)
+    if k == m:
+        return x0c
+    key = jax.random.PRNGKey(seed)
+    ku, kn = jax.random.split(key)
+    n = x0.shape[1]
+    fin = jnp.isfinite(lo) & jnp.isfinite(hi)
+    u = jax.random.uniform(ku, (k - 1, n), dtype=jnp.float64)
+    box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
+    noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
+    noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
+    return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
+
+
+def _scalars_to_arrays(data: Any) -> Any:
+    return jax.tree_util.tree_map(
+        lambda a: np.asarray(a) if isinstance(a, int | float | bool) else a, data
+    )
+
+
+class Solver:
+    """A compiled solver for one rulebook, method, decision size ``n_dim`` and ``starts``.
+
+    ``solver(x0 (n,), lo (n,) | None, hi (n,) | None, data=None, seed=0) -> SolveResult``;
+    ``x0`` may also be ``(m, n)`` with ``m <= starts``: m given starts, the rest random.
+    Rule outputs are not value-checked per call (for speed); ``solver.check(x0, data)``
+    or ``solve`` do that once.
+    """
+
+    def __init__(self, rb: Rulebook, method: str, n_dim: int, starts: int = 1, **options: Any):
+        if not isinstance(rb, Rulebook):
+            raise ValueError(f"rulebook: expected a lexsumo.Rulebook, got {type(rb).__name__}")
+        if not isinstance(n_dim, int | np.integer) or n_dim < 1:
+            raise ValueError(f"n_dim: expected an integer >= 1, got {n_dim!r}")
+        if not isinstance(starts, int | np.integer) or starts < 1:
+            raise ValueError(f"starts: expected an integer >= 1, got {starts!r}")
+        self.opts = _check_options(method, dict(options))
+        self.rb, self.method, self.n_dim, self.starts = rb, method, int(n_dim), int(starts)
+        self.tol = float(self.opts.get("tol", RANK_TOL))
+        self.start_scale = float(self.opts.get("start_scale", 1.0))
+        self.box_scale = self.opts.get("scale", "box") == "box"
+        self.n_traces = 0
+        if method == "preemptive":
+            from lexsumo.core.preemptive import PreemptiveEngine
+
+            self._engine = PreemptiveEngine(rb, self.opts, self.tol)
+            self._fn = None
+        else:
+            self.cfg = _descent_config(rb, method, self.opts)
+            self._fn = jax.jit(self._run)
+
+    def _run(self, x0: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
+        self.n_traces += 1  # runs at trace time only
+        rb, cfg = self.rb, self.cfg
+        lm = jnp.asarray(rb.level_matrix)
+
+        # descend in box-scaled coordinates z = (x - off) / scl (z in [0, 1] where the
+        # box is finite, z = x elsewhere): a diagonal preconditioner that makes the
+        # steepest-descent direction independent of each variable's units
+        fin = jnp.isfinite(lo) & jnp.isfinite(hi) & (hi > lo) & self.box_scale
+        off = jnp.where(fin, lo, 0.0)
+        scl = jnp.where(fin, hi - lo, 1.0)
+
+        def level_fn(z: Any) -> Any:
+            return rb.eval_jax(off + scl * z, data) @ lm
+
+        xs = _start_points(x0, lo, hi, seed, self.starts, self.start_scale)
+        zlo, zhi = (lo - off) / scl, (hi - off) / scl
+        # starts one after another (lax.map), not vmapped: a vmapped while loop runs every
+        # start to the slowest one and was measured 5-9x slower than K separate solves
+        def one(s: Any) -> dict[str, Any]:
+            return descend(cfg, level_fn, (s - off) / scl, zlo, zhi)
+
+        if self.starts == 1:
+            out = jax.tree_util.tree_map(lambda a: a[None], one(xs[0]))
+        else:
+            out = jax.lax.map(one, xs)
+        out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
+        viol = jax.vmap(lambda x: rb.eval_jax(x, data))(out["x"])
+        out["violations"] = viol
+        out["best"] = select_best(out["lv"], out["f"], self.tol)
+        return out
+
+    def check(self, x0: Any, data: Any = None) -> np.ndarray:
+        """Validate every rule's output at x0 (see ``Rulebook.check``)."""
+        return self.rb.check(np.atleast_2d(_as_x0(self.n_dim, x0, self.starts))[0], data)
+
+    def __call__(
+        self, x0: Any, lo: Any = None, hi: Any = None, data: Any = None, seed: int = 0
+    ) -> SolveResult:
+        x0 = _as_x0(self.n_dim, x0, self.starts)
+        lo, hi = _as_bounds(self.n_dim, lo, hi)
+        if not isinstance(seed, int | np.integer):
+            raise ValueError(f"seed: expected an integer, got {seed!r}")
+        data = _scalars_to_arrays(data)
+        t0 = time.perf_counter()
+        if self._fn is None:
+            xs = np.asarray(_start_points(x0, lo, hi, int(seed), self.starts, self.start_scale))
+            out = self._engine.run(xs, lo, hi, data)
+        else:
+            out = jax.device_get(self._fn(x0, lo, hi, data, np.int64(seed)))
+        wall = (time.perf_counter() - t0) * 1e3
+        return self._result(out, wall)
+
+    def _result(self, out: dict[str, Any], wall_ms: float) -> SolveResult:
+        b = int(out["best"])
+        viol = np.asarray(out["violations"], dtype=np.float64)
+        rank_all = np.asarray(rank_of_levels(viol @ self.rb.level_matrix, self.tol), dtype=int)
+        hist = None
+        if "hist_lam" in out:
+            n_it = int(out["iterations"][b])
+            hist = {k: np.asarray(out[f"hist_{k}"][b][:n_it]) for k in ("lam", "f", "rank")}
+        return SolveResult(
+            x=np.asarray(out["x"][b]),
+            violations=np.asarray(out["violations"][b]),
+            rank=int(rank_all[b]),
+            f=float(out["f"][b]),
+            iterations=int(out["iterations"][b]),
+            lam=float(out["lam"][b]),
+            wall_ms=wall_ms,
+            converged=bool(out["converged"][b]),
+            history=hist,
+            method=self.method,
+            best_start=b,
+            x_all=np.asarray(out["x"]),
+            violations_all=np.asarray(out["violations"]),
+            rank_all=rank_all,
+            f_all=np.asarray(out["f"]),
+        )
+
+
+def make_solver(rb: Rulebook, method: str, n_dim: int, starts: int = 1, **options: Any) -> Solver:
+    """Build (and compile on first call) a ``Solver``; options as listed in ``OPTIONS``."""
+    return Solver(rb, method, n_dim, starts, **options)
+
+
+def _freeze(v: Any) -> Any:
+    if isinstance(v, list | tuple | np.ndarray):
+        return tuple(_freeze(a) for a in np.asarray(v, dtype=object).ravel())
+    return v
+
+
+def solve(
+    rb: Rulebook,
+    x0: Any,
+    method: str = "time-scale",
+    bounds: tuple[Any, Any] | None = None,
+    starts: int = 1,
+    seed: int = 0,
+    data: Any = None,
+    history: bool = False,
+    **options: Any,
+) -> SolveResult:
+    """Minimise the rulebook lexicographically from ``x0 (n,)`` within ``bounds = (lo, hi)``.
+
+    Validates the rules once at x0 (ValueError naming the rule), then runs a cached
+    ``Solver`` (one per rulebook, method, n, starts, options).
+    """
+    if not isinstance(rb, Rulebook):
+        raise ValueError(f"rulebook: expected a lexsumo.Rulebook, got {type(rb).__name__}")
+    if method not in METHODS:
+        raise ValueError(f"method: unknown {method!r}; expected one of {', '.join(METHODS)}")
+    x0a = np.asarray(x0, dtype=np.float64)
+    if x0a.ndim != 1 or x0a.size == 0:
+        raise ValueError(f"x0: expected a non-empty 1-D array, got shape {x0a.shape}")
+    n = x0a.shape[0]
+    if bounds is None:
+        lo = hi = None
+    else:
+        if not isinstance(bounds, tuple | list) or len(bounds) != 2:
+            raise ValueError("bounds: expected a pair (lo, hi)")
+        lo, hi = bounds
+    lo_a, hi_a = _as_bounds(n, lo, hi)
+    if history:
+        options["history"] = True
+    key = (method, n, int(starts), tuple(sorted((k, _freeze(v)) for k, v in options.items())))
+    solver = rb._solver_cache.get(key)
+    if solver is None:
+        solver = make_solver(rb, method, n, starts, **options)
+        rb._solver_cache[key] = solver
+    rb.check(np.clip(_as_x0(n, x0a), lo_a, hi_a), _scalars_to_arrays(data))
+    return solver(x0a, lo_a, hi_a, data=data, seed=seed)

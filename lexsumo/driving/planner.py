@@ -1,0 +1,464 @@
+"""Receding-horizon rulebook planner: local-frame ``Scene`` -> ``Plan``.
+
+The decision is the flat input sequence ``u (2T,) = [a_0, δ_0, ...]`` over
+``T = horizon / dt`` steps, bounded by the vehicle's limits. Each configured rule is
+evaluated on the exact bicycle rollout from ``(0, 0, 0, scene.ego_v)`` sampled every
+``dt / substeps`` (excluding t = 0, which no decision can change), and the rulebook
+(one level per configuration entry, in order; a list entry is one level) is minimised
+by the core's solver.
+
+Starts. ``warm_start = False`` (the paper's default, Section V-A): start 0 is the fixed
+input "brake hard straight ahead" ``(a_min, 0)`` at every step, independent of earlier
+plans; ``warm_start = True``: start 0 is the previous plan's ``u``. With K >= 2 starts,
+start 1 follows the route lane (``lane_follow_start``: pure pursuit at the lane's speed;
+without it the descent did not find the steering that holds a 250 m-radius curve at
+speed and the ego slowed to 6.6 m/s). Starts 2..K-1 are uniform random in the input box
+(the paper's Rand(D), drawn by the core from ``seed``; the same every call, so a plan is
+a deterministic function of the scene). Measured on the case studies
+(docs/CASE_STUDIES.md): from ``u = 0`` a pedestrian ahead leaves the descent near a
+saddle, while from the braking start it both finds the in-lane stop when one exists and
+swerves when none does.
+
+One jitted solver is built per Planner; scenes are data (fixed padded shapes), so the
+planner never recompiles as agents come and go. The planner never returns NaN/inf:
+if the solver raises or returns a non-finite decision, the Plan is the fallback
+``a = a_min, δ = 0`` (brake along the lane) with ``fallback=True`` and a ``reason``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import inspect
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
+from lexsumo.core.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_factory
+from lexsumo.core.solvers import METHODS, make_solver
+from lexsumo.driving.dynamics import VehicleParams, input_bounds, rollout_fine
+from lexsumo.driving.rules.driving import PAPER_RULES
+from lexsumo.driving.scene import Scene
+
+# Real-time budgets per method (solver options; the configuration overrides them):
+# Algorithm 1 descends at most ``inner_max`` steps per λ (ρ = 10: 9 λ values to 1e8).
+METHOD_OPTIONS: dict[str, dict[str, Any]] = {
+    "central-path": {"max_iter": 200, "inner_max": 20, "rho": 10.0},
+    # Algorithm 2: ρ = 5 per step reaches λ_max = 1e8 in 12 steps (the core's ρ = 1.5
+    # needs 46); measured on the case studies and the 16-agent scene: same ranks
+    "time-scale": {"rho": 5.0, "max_iter": 30},
+    "dws": {"max_iter": 150},
+    "weighted-sum": {"max_iter": 150},
+}
+_EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
+_FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
+
+
+def _default_rules() -> list[dict[str, Any]]:
+    return [{"name": n} for n in PAPER_RULES]
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Planner configuration (e.g. a scenario's ``[planner]`` table).
+
+    ``rules``: list of ``{"name": ..., **params}`` in rulebook order (most important
+    first); an entry may be a list of such tables: rules of equal priority forming one
+    level (violations summed), e.g. ``[{name="a"}, [{name="b"}, {name="c"}]]``;
+    ``rule_modules``: modules imported first (they register user rules);
+    ``lambda0``, ``rho``, ``max_iter``: None = ``METHOD_OPTIONS`` / the core's default;
+    ``solver_options``: further options of ``lexsumo.make_solver``; ``substeps``: rule
+    samples per input step; ``lane_points``: each lane is cut to the stretch the ego can
+    reach over the horizon and resampled to this many points (``window_lanes``) before
+    solving; 0 keeps the scene's lanes. Times in s.
+    """
+
+    method: str = "time-scale"
+    horizon: float = 1.5
+    dt: float = 0.5
+    starts: int = 8
+    seed: int = 0
+    lambda0: float | None = None
+    rho: float | None = None
+    max_iter: int | None = None
+    rules: tuple[dict[str, Any], ...] = field(default_factory=lambda: tuple(_default_rules()))
+    rule_modules: tuple[str, ...] = ()
+    vehicle: VehicleParams = field(default_factory=VehicleParams)
+    warm_start: bool = False
+    substeps: int = 5
+    lane_points: int = 9
+    solver_options: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise ValueError(
+                f"planner.method: unknown {self.method!r}; valid: {', '.join(METHODS)}"
+            )
+        for key in ("horizon", "dt"):
+            v = getattr(self, key)
+            if not isinstance(v, int | float) or not np.isfinite(v) or v <= 0:
+                raise ValueError(f"planner.{key}: expected a number > 0 s, got {v!r}")
+        steps = self.horizon / self.dt
+        if abs(steps - round(steps)) > 1e-9 or round(steps) < 1:
+            raise ValueError(f"planner.horizon: expected a multiple of dt={self.dt}, "
+                             f"got {self.horizon}")
+        if not isinstance(self.lane_points, int) or self.lane_points not in range(
+                0, 1000) or self.lane_points == 1:
+            raise ValueError(f"planner.lane_points: expected 0 or an integer >= 2, "
+                             f"got {self.lane_points!r}")
+        for key in ("starts", "substeps"):
+            v = getattr(self, key)
+            if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+                raise ValueError(f"planner.{key}: expected an integer >= 1, got {v!r}")
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool):
+            raise ValueError(f"planner.seed: expected an integer, got {self.seed!r}")
+        rules = self.rules
+        if not isinstance(rules, list | tuple) or not rules:
+            raise ValueError("planner.rules: expected a non-empty list of {name=..., ...}")
+        norm: list[Any] = []
+        for i, r in enumerate(rules):
+            group = r if isinstance(r, list | tuple) else None
+            members = group if group is not None else [r]
+            if group is not None and not group:
+                raise ValueError(f"planner.rules[{i}]: an empty list; expected rules of one level")
+            for r2 in members:
+                if not isinstance(r2, dict) or not isinstance(r2.get("name"), str):
+                    raise ValueError(f"planner.rules[{i}]: expected a table with a string "
+                                     "'name' (or a list of such tables: one level)")
+            norm.append(dict(r) if group is None else tuple(dict(r2) for r2 in group))
+        object.__setattr__(self, "rules", tuple(norm))
+        mods = self.rule_modules
+        if isinstance(mods, str) or not all(isinstance(m, str) for m in mods):
+            raise ValueError("planner.rule_modules: expected a list of module names")
+        object.__setattr__(self, "rule_modules", tuple(mods))
+        object.__setattr__(self, "vehicle", VehicleParams.from_dict(self.vehicle))
+        if not isinstance(self.solver_options, dict):
+            raise ValueError("planner.solver_options: expected a table/dict")
+
+    @property
+    def rule_specs(self) -> tuple[dict[str, Any], ...]:
+        """The rule tables flattened in rulebook order (a level's list expanded)."""
+        return tuple(r2 for r in self.rules
+                     for r2 in (r if isinstance(r, tuple) else (r,)))
+
+    @property
+    def rule_levels(self) -> tuple[tuple[int, ...], ...]:
+        """Indices into ``rule_specs`` per rulebook level."""
+        out, i = [], 0
+        for r in self.rules:
+            n = len(r) if isinstance(r, tuple) else 1
+            out.append(tuple(range(i, i + n)))
+            i += n
+        return tuple(out)
+
+    @property
+    def steps(self) -> int:
+        """Number of input steps T over the horizon."""
+        return int(round(self.horizon / self.dt))
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any] | None) -> PlannerConfig:
+        """Build from a plain dict; unknown keys raise ValueError listing the valid ones."""
+        d = dict(d or {})
+        valid = [f.name for f in dataclasses.fields(cls)]
+        for k in d:
+            if k not in valid:
+                raise ValueError(f"planner: unknown key {k!r}; valid keys: {', '.join(valid)}")
+        return cls(**d)
+
+    def replace(self, **changes: Any) -> PlannerConfig:
+        """A copy with ``changes`` applied (validated)."""
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass
+class Plan:
+    """A planner decision. ``u (T, 2)`` (a m/s², δ rad); ``states (T+1, 4)`` local frame."""
+
+    u: np.ndarray
+    states: np.ndarray
+    violations: dict[str, float]
+    rank: int
+    iterations: int
+    lam: float
+    plan_ms: float
+    fallback: bool
+    reason: str
+
+
+def window_lanes(scene: Scene, radius: float, points: int) -> Scene:
+    """The scene with each lane cut to arc length ``±radius`` m around its point nearest
+    the ego (origin) and resampled to ``points`` points: ``lane_xy (L, points, 2)``.
+
+    Exact for straight lanes; on curves the chord error is ``(2·radius/(points-1))²/(8R)``
+    for curve radius R. Rules see the lanes only near the ego, where it can reach.
+    """
+    xy = np.asarray(scene.lane_xy, dtype=np.float64)  # (L, P, 2)
+    seg = np.diff(xy, axis=1)  # (L, S, 2)
+    seg_len = np.linalg.norm(seg, axis=-1)  # (L, S)
+    cum = np.concatenate([np.zeros((xy.shape[0], 1)), np.cumsum(seg_len, axis=1)], axis=1)
+    dd = np.maximum(seg_len**2, 1e-12)
+    t = np.clip(np.sum(-xy[:, :-1] * seg, axis=-1) / dd, 0.0, 1.0)  # origin projections
+    dist = np.linalg.norm(xy[:, :-1] + t[..., None] * seg, axis=-1)
+    j = np.argmin(dist, axis=1)
+    rows = np.arange(xy.shape[0])
+    s0 = cum[rows, j] + t[rows, j] * seg_len[rows, j]
+    lo = np.maximum(s0 - radius, 0.0)
+    hi = np.minimum(s0 + radius, cum[:, -1])
+    target = lo[:, None] + (hi - lo)[:, None] * np.linspace(0.0, 1.0, points)[None]  # (L, W)
+    k = np.clip(np.sum(cum[:, None, :] <= target[:, :, None], axis=-1) - 1, 0, seg.shape[1] - 1)
+    base = np.take_along_axis(cum, k, axis=1)
+    ln = np.take_along_axis(seg_len, k, axis=1)
+    frac = np.clip((target - base) / np.maximum(ln, 1e-12), 0.0, 1.0)
+    a = np.take_along_axis(xy[:, :-1], k[..., None], axis=1)
+    d = np.take_along_axis(seg, k[..., None], axis=1)
+    return scene._replace(lane_xy=a + frac[..., None] * d)
+
+
+def _np_step(s: np.ndarray, a: float, delta: float, dt: float, p: VehicleParams) -> np.ndarray:
+    """``dynamics.step`` in numpy (host side, no dispatch): exact arc under ``(a, δ)``."""
+    x, y, yaw, v0 = s
+    v1 = v0 + a * dt
+    if abs(a) < 1e-4:
+        dist = min(max(v0 + 0.5 * a * dt, 0.0), p.v_max) * dt
+    else:
+        def g(w: float) -> float:
+            return 0.0 if w <= 0 else (0.5 * w * w if w <= p.v_max
+                                       else 0.5 * p.v_max**2 + p.v_max * (w - p.v_max))
+        dist = (g(v1) - g(v0)) / a
+    beta = np.arctan(p.l_r / (p.l_f + p.l_r) * np.tan(delta))
+    dyaw = np.sin(beta) / p.l_r * dist
+    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
+    ang = yaw + beta + 0.5 * dyaw
+    return np.array([x + chord * np.cos(ang), y + chord * np.sin(ang), yaw + dyaw,
+                     min(max(v1, 0.0), p.v_max)])
+
+
+def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
+                      lookahead_s: float = 1.0, lookahead_min: float = 6.0) -> np.ndarray:
+    """A deterministic start ``u (2T,)``: follow the route lane nearest the ego.
+
+    Pure pursuit on the centre line of the nearest lane matching the route (any lane if
+    none does): per step, the look-ahead point ``max(lookahead_min, v·lookahead_s)`` m
+    along the lane from the ego's projection sets the path curvature
+    ``κ = 2 sin α / d`` (α its bearing, d its distance), the CoM-curvature of the
+    bicycle ``sin β / l_r`` gives δ; the acceleration brings the speed to the lane's
+    limit (capped by v_max) over the horizon. Brake straight if there is no lane.
+    """
+    mask = np.asarray(scene.lane_mask, bool)
+    ok = mask & (np.asarray(scene.lane_ok) > 0.5)
+    sel = ok if ok.any() else mask
+    brake = np.tile([p.a_min, 0.0], steps)
+    if not sel.any():
+        return brake
+    xy_all = np.asarray(scene.lane_xy, np.float64)
+    dist0 = np.where(sel, np.min(np.linalg.norm(xy_all, axis=-1), axis=1), np.inf)
+    lane = int(np.argmin(dist0))
+    xy = xy_all[lane]
+    seg = np.diff(xy, axis=0)
+    seg_len = np.linalg.norm(seg, axis=1)
+    if seg_len.sum() <= 1e-6:
+        return brake
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    v_target = min(float(np.asarray(scene.lane_speed)[lane]), p.v_max)
+    s = np.array([0.0, 0.0, 0.0, float(np.asarray(scene.ego_v))])
+    u = []
+    for _ in range(steps):
+        q = s[:2] - xy[:-1]
+        t = np.clip(np.sum(q * seg, axis=1) / np.maximum(seg_len**2, 1e-12), 0.0, 1.0)
+        d = np.linalg.norm(q - t[:, None] * seg, axis=1)
+        j = int(np.argmin(d))
+        s_target = cum[j] + t[j] * seg_len[j] + max(lookahead_min, s[3] * lookahead_s)
+        if s_target <= cum[-1]:
+            target = np.array([np.interp(s_target, cum, xy[:, 0]),
+                               np.interp(s_target, cum, xy[:, 1])])
+        else:  # beyond the lane's end: extend its last segment
+            last = seg[-1] / max(seg_len[-1], 1e-12)
+            target = xy[-1] + (s_target - cum[-1]) * last
+        rel = target - s[:2]
+        ld = max(float(np.hypot(*rel)), 1e-6)
+        alpha = np.arctan2(rel[1], rel[0]) - s[2]
+        kappa = 2.0 * np.sin(alpha) / ld
+        beta = np.arcsin(np.clip(kappa * p.l_r, -1.0, 1.0))
+        delta = float(np.clip(np.arctan(np.tan(beta) * (p.l_f + p.l_r) / p.l_r),
+                              -p.delta_max, p.delta_max))
+        a = float(np.clip((v_target - s[3]) / (steps * dt), p.a_min, p.a_max))
+        u.extend([a, delta])
+        s = _np_step(s, a, delta, dt, p)
+    return np.asarray(u, np.float64)
+
+
+def _import_rule_modules(mods: tuple[str, ...]) -> None:
+    for m in mods:
+        try:
+            importlib.import_module(m)
+        except ImportError as exc:
+            raise ValueError(f"planner.rule_modules: cannot import {m!r}: {exc}") from exc
+
+
+def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
+    """The driving rule ``fn(states, times, scene)`` for ``spec`` (ego params filled in).
+
+    The key ``scale`` (reserved by the planner, default 1) multiplies the violation: it
+    changes nothing for the candidate function as λ → ∞ but does for DWS and weighted sums.
+    """
+    name = spec["name"]
+    params = {k: v for k, v in spec.items() if k not in ("name", "scale")}
+    scale = spec.get("scale", 1.0)
+    if not isinstance(scale, int | float) or not np.isfinite(scale) or scale <= 0:
+        raise ValueError(f"planner.rules[{name!r}].scale: expected a number > 0, got {scale!r}")
+    factory = rule_factory(name)
+    if factory is not None:
+        try:
+            sig = inspect.signature(factory).parameters
+        except (TypeError, ValueError):
+            sig = {}
+        for key, attr in _EGO_KEYS.items():
+            if key in sig and key not in params:
+                params[key] = getattr(vehicle, attr)
+    fn = get_rule(name, **params).fn
+    if scale == 1.0:
+        return fn
+    return lambda states, times, scene: scale * fn(states, times, scene)
+
+
+class Planner:
+    """Rulebook planner; ``plan(scene) -> Plan``, ``evaluate_motion(scene, states, dt)``."""
+
+    def __init__(self, config: PlannerConfig | dict[str, Any] | None = None) -> None:
+        cfg = config if isinstance(config, PlannerConfig) else PlannerConfig.from_dict(config)
+        self.config = cfg
+        _import_rule_modules(cfg.rule_modules)
+        specs = cfg.rule_specs
+        names = [r["name"] for r in specs]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"planner.rules: duplicate rule names {dup}")
+        self._fns = [_build_rule_fn(r, cfg.vehicle) for r in specs]
+        self.rule_names: tuple[str, ...] = tuple(names)
+        T, n_sub = cfg.steps, cfg.substeps
+        self._times = jnp.arange(1, T * n_sub + 1, dtype=jnp.float64) * (cfg.dt / n_sub)
+
+        def make(fn: Any) -> Any:
+            return lambda traj, scene: fn(traj, self._times, scene)
+
+        # one shared rollout per evaluation (the core calls prepare once, then each rule)
+        rules = [Rule(n, make(f)) for n, f in zip(names, self._fns, strict=True)]
+        levels = [tuple(rules[i] for i in lev) for lev in cfg.rule_levels]
+        self.rulebook = Rulebook([lev[0] if len(lev) == 1 else lev for lev in levels],
+                                 prepare=lambda u, scene: self._traj(u, scene)[1:])
+        opts = {**METHOD_OPTIONS.get(cfg.method, {}), **cfg.solver_options}
+        for key, opt in (("lambda0", "lam0"), ("rho", "rho"), ("max_iter", "max_iter")):
+            if getattr(cfg, key) is not None and cfg.method not in ("preemptive",):
+                opts[opt] = getattr(cfg, key)
+        self.solver = make_solver(self.rulebook, cfg.method, 2 * T, starts=cfg.starts, **opts)
+        self.lo, self.hi = input_bounds(T, cfg.vehicle)
+        self._rollout = jax.jit(lambda u, v0: rollout_fine(
+            jnp.stack([0.0, 0.0, 0.0, v0]), u, cfg.dt, cfg.vehicle, 1))
+        self._eval = jax.jit(lambda st, tm, scene: jnp.stack(
+            [f(st, tm, scene) for f in self._fns]))
+        self._prev_u: np.ndarray | None = None
+
+    def _traj(self, u: Any, scene: Scene) -> Any:
+        s0 = jnp.stack([0.0, 0.0, 0.0, jnp.asarray(scene.ego_v, jnp.float64)])
+        return rollout_fine(s0, u, self.config.dt, self.config.vehicle, self.config.substeps)
+
+    @staticmethod
+    def _check_scene(scene: Any) -> Scene:
+        if not isinstance(scene, Scene):
+            raise ValueError(
+                f"scene: expected a lexsumo.driving.scene.Scene, got {type(scene).__name__}")
+        v = float(np.asarray(scene.ego_v))
+        if not np.isfinite(v):
+            raise ValueError(f"scene.ego_v: expected a finite speed in m/s, got {v}")
+        return scene
+
+    def _local(self, scene: Scene) -> Scene:
+        cfg = self.config
+        if cfg.lane_points == 0:
+            return scene
+        h, v0 = cfg.horizon, max(float(np.asarray(scene.ego_v)), 0.0)
+        reach = min(v0 * h + 0.5 * cfg.vehicle.a_max * h * h, cfg.vehicle.v_max * h)
+        return window_lanes(scene, reach + cfg.vehicle.length + 10.0, cfg.lane_points)
+
+    def _violations_dict(self, v: np.ndarray) -> dict[str, float]:
+        v = np.nan_to_num(np.asarray(v, float), nan=_FINITE_MAX, posinf=_FINITE_MAX)
+        return {n: float(x) for n, x in zip(self.rule_names, v, strict=True)}
+
+    def plan(self, scene: Scene) -> Plan:
+        """Solve the rulebook on ``scene``; never NaN/inf (see the module doc)."""
+        t0 = time.perf_counter()
+        scene = self._local(self._check_scene(scene))
+        cfg, T = self.config, self.config.steps
+        x0 = np.tile([cfg.vehicle.a_min, 0.0], T)
+        if cfg.warm_start and self._prev_u is not None:
+            x0 = self._prev_u
+        if cfg.starts > 1:  # start 1: follow the route lane (a curve at speed)
+            x0 = np.stack([x0, lane_follow_start(scene, cfg.dt, T, cfg.vehicle)])
+        reason, res = "", None
+        try:
+            res = self.solver(x0, self.lo, self.hi, data=scene, seed=cfg.seed)
+            if not (np.isfinite(res.x).all() and np.isfinite(res.violations).all()):
+                reason = "solver returned a non-finite decision or violation"
+        except Exception as exc:  # noqa: BLE001 - any solver failure falls back
+            reason = f"solver failed: {type(exc).__name__}: {exc}"
+        if reason:
+            u = np.tile([cfg.vehicle.a_min, 0.0], T)
+            viol = np.asarray(self.rulebook.violations(u, scene))
+            rank, iters, lam = self.rulebook.rank(np.nan_to_num(viol, nan=_FINITE_MAX)), 0, 0.0
+            if res is not None:
+                iters = res.iterations
+        else:
+            u, viol, rank, iters, lam = res.x, res.violations, res.rank, res.iterations, res.lam
+        v0 = float(np.asarray(scene.ego_v))
+        states = np.asarray(self._rollout(jnp.asarray(u), v0))
+        if not np.isfinite(states).all():  # pragma: no cover - exact model, finite inputs
+            states = np.nan_to_num(states)
+        self._prev_u = np.asarray(u, float)
+        ms = (time.perf_counter() - t0) * 1e3
+        lam = float(lam) if np.isfinite(lam) else 0.0
+        return Plan(u=np.asarray(u, float).reshape(T, 2), states=states,
+                    violations=self._violations_dict(viol), rank=int(rank),
+                    iterations=int(iters), lam=lam, plan_ms=ms, fallback=bool(reason),
+                    reason=reason)
+
+    def evaluate_motion(self, scene: Scene, states: Any, dt: float) -> dict[str, float]:
+        """The rules on an executed local-frame motion ``states (K, 4)`` sampled every ``dt``
+        s from the scene's t = 0; rows 1.. are scored (row 0 is the state planned from)."""
+        scene = self._local(self._check_scene(scene))
+        st = np.asarray(states, dtype=np.float64)
+        if st.ndim != 2 or st.shape[1] != 4 or st.shape[0] < 1:
+            raise ValueError(f"states: expected shape (K, 4) with K >= 1, got {st.shape}")
+        if not np.isfinite(dt) or dt <= 0:
+            raise ValueError(f"dt: expected a step > 0 s, got {dt}")
+        times = np.arange(st.shape[0], dtype=np.float64) * dt
+        if st.shape[0] > 1:
+            st, times = st[1:], times[1:]
+        return self._violations_dict(np.asarray(self._eval(st, times, scene)))
+
+    def evaluate(self, scene: Scene, u: Any) -> dict[str, float]:
+        """The violations of decision ``u (T, 2)`` (accel m/s², steer rad) on ``scene``:
+        the same evaluation :meth:`plan` minimises (rollout, sampling, lane window)."""
+        scene = self._local(self._check_scene(scene))
+        T = self.config.steps
+        arr = np.asarray(u, dtype=np.float64)
+        if arr.shape not in ((T, 2), (2 * T,)):
+            raise ValueError(f"u: expected shape ({T}, 2), got {arr.shape}")
+        if not np.isfinite(arr).all():
+            raise ValueError("u: expected finite inputs")
+        return self._violations_dict(np.asarray(self.rulebook.violations(arr.reshape(-1), scene)))
+
+    def reset(self) -> None:
+        """Forget the previous plan (the warm start): call between runs."""
+        self._prev_u = None
+
+    def rank(self, violations: dict[str, float] | np.ndarray) -> int:
+        """Rank of per-rule violations (dict by name or array in rulebook order)."""
+        if isinstance(violations, dict):
+            violations = [violations[n] for n in self.rule_names]
+        return self.rulebook.rank(np.asarray(violations, float), RANK_TOL)

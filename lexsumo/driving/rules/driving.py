@@ -1,0 +1,190 @@
+"""The paper's driving rulebook (Table I), registered by name in the core registry.
+
+Each factory ``factory(**params) -> fn(states (K, 4), times (K,), scene) -> scalar``
+returns a violation ``>= 0`` of the ego motion sampled at ``times`` (s, from the scene's
+t = 0) in the scene's local frame; ``states`` rows are ``(x, y, yaw, v)``. Every rule is
+exactly 0 where satisfied and, following the paper's Definition 1, its gradient
+vanishes only there: each is a sum of one-sided squared penalties ``max(0, g)^2`` of
+geometric gaps ``g`` with non-zero gradient where ``g > 0`` (``progress`` is a
+distance, never 0 far from the goal). A hard ``min`` over lanes keeps the exact zero
+(a soft-min would not); its kinks lie where two lanes are equally near.
+
+The planner fills ``ego_length``, ``ego_width`` and ``ego_mass`` from its vehicle
+parameters when a factory accepts them and the configuration does not set them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import jax.numpy as jnp
+
+from lexsumo.core.rulebook import register_rule
+from lexsumo.driving.rules.geometry import (
+    BIG,
+    agent_positions,
+    disc_centres,
+    disc_layout,
+    ego_velocity,
+    lane_frame,
+    polyline_distance,
+    safe_norm,
+)
+from lexsumo.driving.scene import KIND_PEDESTRIAN
+
+RuleFn = Callable[[Any, Any, Any], Any]
+
+
+def _positive(name: str, val: float, allow_zero: bool = False) -> float:
+    val = float(val)
+    if not (val >= 0 if allow_zero else val > 0):
+        raise ValueError(f"{name}: expected {'>= 0' if allow_zero else '> 0'}, got {val}")
+    return val
+
+
+def avoid_collision(
+    safety_ped: float = 2.0,
+    safety_veh: float = 0.5,
+    safety_ped_off_road: float = 0.3,
+    off_road_margin: float = 1.0,
+    n_discs: int = 3,
+    agent_discs: int = 3,
+    v_floor: float = 1.0,
+    ego_length: float = 4.5,
+    ego_width: float = 1.8,
+    ego_mass: float = 1500.0,
+) -> RuleFn:
+    """Kinetic-energy transfer times squared penetration into (footprint + safety distance).
+
+    ``Σ_k Σ_agents mask · E_ka · Σ_disc-pairs max(0, r_e + r_a + safety - d)^2`` with
+    ``E = ½ m_e m_a / (m_e + m_a) · (|v_ego - v_agent|² + v_floor²)`` in kJ (the energy
+    of a perfectly inelastic impact; ``v_floor`` m/s keeps an overlap at zero relative
+    speed a violation). Footprints: ``n_discs`` / ``agent_discs`` discs covering the
+    rectangles; ``safety`` is ``safety_ped`` m for a pedestrian on the road,
+    ``safety_ped_off_road`` m for a pedestrian off every lane of the scene (e.g. on the
+    sidewalk: the scene's lanes are the vehicle lanes) and ``safety_veh`` m for vehicles.
+    A pedestrian is on the road at a sample when its predicted centre lies within half
+    a lane width + ``off_road_margin`` m of some lane's centre line (the margin keeps
+    the full distance for people at the kerb edge or about to step in); this depends on
+    the scene only, never on the decision. Units kJ·m².
+    """
+    _positive("safety_ped", safety_ped, True)
+    _positive("safety_ped_off_road", safety_ped_off_road, True)
+    _positive("off_road_margin", off_road_margin, True)
+    _positive("safety_veh", safety_veh, True)
+    _positive("v_floor", v_floor)
+    if int(n_discs) < 1 or int(agent_discs) < 1:
+        raise ValueError(f"n_discs/agent_discs: expected >= 1, got {n_discs}/{agent_discs}")
+    e_off, e_rad = disc_layout(ego_length, ego_width, int(n_discs))
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        ego_c = disc_centres(states[:, :2], states[:, 2], e_off)  # (K, ne, 2)
+        a_xy = agent_positions(scene, times)  # (K, A, 2)
+        a_off, a_rad = disc_layout(scene.agent_length, scene.agent_width, int(agent_discs))
+        a_c = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])  # (K, A, na, 2)
+        diff = ego_c[:, None, :, None, :] - a_c[:, :, None, :, :]  # (K, A, ne, na, 2)
+        dist = safe_norm(diff)
+        # pedestrians off every lane (sidewalk) get the smaller safety distance
+        d_lane = polyline_distance(a_xy, scene.lane_xy, scene.lane_mask)  # (K, A, L)
+        near = d_lane <= 0.5 * scene.lane_width + off_road_margin
+        on_road = jnp.any(near & scene.lane_mask, axis=-1)
+        ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
+        safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
+        reach = e_rad + a_rad[None, :] + safety  # (K, A)
+        pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
+        pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
+        m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
+        v_rel = ego_velocity(states)[:, None, :] - scene.agent_vel[None, :, :]
+        energy = 0.5e-3 * m_eff[None, :] * (jnp.sum(v_rel * v_rel, axis=-1) + v_floor**2)
+        return jnp.sum(jnp.where(scene.agent_mask[None, :], energy * pen2, 0.0))
+
+    return fn
+
+
+def _min_over(dist: Any, select: Any) -> Any:
+    """Hard min over the last (lane) axis of ``dist`` restricted to ``select (L,)``."""
+    return jnp.min(jnp.where(select, dist, BIG), axis=-1)
+
+
+def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
+    """How far the ego footprint lies outside the lanes whose direction matches the route.
+
+    ``Σ_k Σ_corners min_{ok lanes} (max(0, |e_c| - w/2) + over)^2`` (m²): ``e_c`` is a
+    footprint corner's lateral offset in the lane's frame at the segment nearest the
+    ego centre (exact on straight lanes), ``over`` the distance beyond the lane's
+    ends. Oncoming lanes (``lane_ok = 0``) and off-road count as outside.
+    """
+    ox = jnp.array([0.5, 0.5, -0.5, -0.5]) * ego_length
+    oy = jnp.array([0.5, -0.5, -0.5, 0.5]) * ego_width
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        _, lat, theta, over = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)
+        rel = states[:, 2:3] - theta  # (K, L)
+        e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
+             + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
+        out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
+        out = out + over[:, :, None]
+        ok = scene.lane_mask & (scene.lane_ok > 0.5)
+        o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
+        return jnp.sum(o * o)
+
+    return fn
+
+
+def _nearest_lane(states: Any, scene: Any) -> Any:
+    dist = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)[0]  # (K, L)
+    return dist, jnp.argmin(dist, axis=-1)
+
+
+def speed_limit(tolerance: float = 0.0) -> RuleFn:
+    """Excess speed over the limit of the nearest lane: ``Σ_k max(0, v - limit - tol)^2``."""
+    tol = _positive("tolerance", tolerance, True)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        _, idx = _nearest_lane(states, scene)
+        excess = jnp.maximum(0.0, states[:, 3] - jnp.asarray(scene.lane_speed)[idx] - tol)
+        return jnp.sum(excess * excess)
+
+    return fn
+
+
+def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
+    """Distance of the ego centre to the centre line of the lane it is in (m²).
+
+    ``Σ_k max(0, min_lanes d_lane - tol)^2``; ``lanes="any"`` (the paper: the current lane,
+    whatever its direction) or ``"ok"`` (only lanes matching the route).
+    """
+    tol = _positive("tolerance", tolerance, True)
+    if lanes not in ("any", "ok"):
+        raise ValueError(f"lanes: expected 'any' or 'ok', got {lanes!r}")
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        dist, _ = _nearest_lane(states, scene)
+        sel = scene.lane_mask if lanes == "any" else scene.lane_mask & (scene.lane_ok > 0.5)
+        g = jnp.maximum(0.0, _min_over(dist, sel) - tol)
+        return jnp.sum(g * g)
+
+    return fn
+
+
+def progress(tolerance: float = 0.0) -> RuleFn:
+    """Distance (m) still to go: from the last sampled ego position to the scene's goal.
+
+    ``max(0, |p_K - goal| - tol)``; 0 only within ``tol`` of the goal.
+    """
+    tol = _positive("tolerance", tolerance, True)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        return jnp.maximum(0.0, safe_norm(states[-1, :2] - scene.goal_xy) - tol)
+
+    return fn
+
+
+PAPER_RULES = ("avoid_collision", "drivable_area", "speed_limit", "lane_centering", "progress")
+
+for _name, _factory in zip(
+    PAPER_RULES, (avoid_collision, drivable_area, speed_limit, lane_centering, progress),
+    strict=True,
+):
+    register_rule(_name, _factory, replace=True)

@@ -1,0 +1,4 @@
+"""Reports: read run directories through ``lexsumo.schema``, statistics, plots, HTML.
+
+Never imports ``lexsumo.sumo`` or ``lexsumo.run``.
+"""

@@ -1,0 +1,116 @@
+"""The same 8-run batch on a real Ray cluster started on loopback gives identical results.
+
+The cluster is started with ``ray start --head --block`` bound to 127.0.0.1 and stopped
+by terminating that process (and its process group) - not ``ray stop``, which would end
+every Ray instance of the machine's user.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from _batch_helpers import RUNNER, TESTS, eight_run_spec, local_batch, run_result
+
+pytestmark = pytest.mark.ray
+
+VENV_BIN = Path(sys.executable).parent
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _wait_for_port(port: int, proc: subprocess.Popen, timeout: float) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            raise RuntimeError(f"ray start exited with {proc.returncode}")
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                return
+        time.sleep(0.2)
+    raise RuntimeError(f"Ray GCS did not listen on 127.0.0.1:{port} within {timeout} s")
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
+    env["RAY_USAGE_STATS_ENABLED"] = "0"
+    # keep every address on loopback: Ray otherwise swaps 127.0.0.1 for the node's IP
+    # and its GCS listens on all interfaces
+    env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+    return env
+
+
+@pytest.fixture(scope="module")
+def ray_cluster():
+    port = _free_port()
+    temp = tempfile.mkdtemp(prefix="lxray")
+    env = _env()
+    cmd = [str(VENV_BIN / "ray"), "start", "--head", "--block", "--node-ip-address=127.0.0.1",
+           f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
+           "--disable-usage-stats", f"--temp-dir={temp}",
+           f"--ray-client-server-port={_free_port()}"]
+    proc = subprocess.Popen(cmd, env=env, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    try:
+        _wait_for_port(port, proc, 60)
+        yield f"127.0.0.1:{port}"
+    finally:
+        proc.send_signal(signal.SIGTERM)  # ray start --block then stops its processes
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            proc.wait(timeout=30)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)  # anything of ours left in the group
+        proc.wait()
+
+
+def test_ray_batch_gives_the_local_results(ray_cluster, tmp_path):
+    local_out, local_res = local_batch()
+    assert local_res.ok == 8
+    spec = eight_run_spec(tmp_path / "spec.toml")
+    out = tmp_path / "ray"
+    r = subprocess.run([sys.executable, "-m", "lexsumo.cli.main", "batch", str(spec), "--out",
+                        str(out), "--backend", "ray", "--address", ray_cluster,
+                        "--runner", RUNNER, "--no-progress"],
+                       env=_env(), capture_output=True, text=True, timeout=400)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "8 runs: 8 ok, 0 failed" in r.stdout
+    local_ids = sorted(p.name for p in (local_out / "runs").iterdir())
+    assert sorted(p.name for p in (out / "runs").iterdir()) == local_ids
+    driver_pids = set()
+    for rid in local_ids:
+        a_steps, a_meta = run_result(local_out / "runs" / rid)
+        b_steps, b_meta = run_result(out / "runs" / rid)
+        pd.testing.assert_frame_equal(a_steps, b_steps, check_exact=True)
+        assert a_meta == b_meta
+        batch = json.loads((out / "runs" / rid / "run.json").read_text())["batch"]
+        assert Path(batch["python"]).parent == VENV_BIN  # Ray workers run the project's venv
+        driver_pids.add(batch["pid"])
+    assert len(driver_pids) >= 1
+    manifest = json.loads((out / "batch.json").read_text())
+    assert manifest["backend"] == "ray" and manifest["address"] == ray_cluster
+    assert manifest["counts"] == {"ok": 8}
+
+
+def test_unreachable_ray_address_is_a_one_line_error(tmp_path):
+    spec = eight_run_spec(tmp_path / "spec.toml")
+    r = subprocess.run([sys.executable, "-m", "lexsumo.cli.main", "batch", str(spec), "--out",
+                        str(tmp_path / "o"), "--backend", "ray", "--address",
+                        f"127.0.0.1:{_free_port()}", "--runner", RUNNER, "--no-progress"],
+                       env=_env(), capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr[-2000:]
+    assert "cannot connect to a Ray cluster" in r.stderr.strip().splitlines()[-1]
