@@ -26,6 +26,7 @@ Decision vector ``u``: flat ``(2*T,)`` = ``[a_0, δ_0, a_1, δ_1, ...]``.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -143,3 +144,36 @@ def rollout_fine(s0: Any, u: Any, dt: float, params: VehicleParams, substeps: in
 def rollout(s0: Any, u: Any, dt: float, params: VehicleParams) -> Any:
     """States at the end of each input step: ``s0 (4,)``, ``u (2*T,)`` -> ``(T+1, 4)``."""
     return rollout_fine(s0, u, dt, params, 1)
+
+
+def step_np(s: np.ndarray, a: float, delta: float, dt: float, params: VehicleParams, *,
+            libm: bool = True) -> np.ndarray:
+    """:func:`step` in plain numpy on the host (no JAX dispatch, ~20x cheaper per call).
+
+    ``s (4,)`` = (x m, y m, yaw rad, v m/s), ``a`` m/s², ``delta`` rad, ``dt`` s -> ``(4,)``.
+    ``libm`` picks the transcendental functions: Python's ``math`` (C libm; the SUMO
+    ego's integrator) or numpy's ufuncs (the planner's warm start). numpy's SIMD
+    ``tan``/``arctan`` may differ from libm by an ulp, so each caller keeps its own to
+    stay bit-identical with earlier runs; both agree with :func:`step` to ~1e-12.
+    """
+    tan, atan, sin, cos = (math.tan, math.atan, math.sin, math.cos) if libm else \
+        (np.tan, np.arctan, np.sin, np.cos)
+    x, y, yaw, v0 = s
+    v_max = params.v_max
+
+    def g(w: float) -> float:  # antiderivative of clip(w, 0, v_max)
+        if w <= 0.0:
+            return 0.0
+        return 0.5 * w * w if w <= v_max else 0.5 * v_max * v_max + v_max * (w - v_max)
+
+    v1 = v0 + a * dt
+    if abs(a) < _A_EPS:
+        dist = min(max(v0 + 0.5 * a * dt, 0.0), v_max) * dt
+    else:
+        dist = (g(v1) - g(v0)) / a
+    beta = atan(params.l_r / (params.l_f + params.l_r) * tan(delta))
+    dyaw = sin(beta) / params.l_r * dist
+    chord = dist * np.sinc(dyaw / (2.0 * np.pi))  # np.sinc(z) = sin(pi z)/(pi z)
+    ang = yaw + beta + 0.5 * dyaw
+    return np.array([x + chord * cos(ang), y + chord * sin(ang), yaw + dyaw,
+                     min(max(v1, 0.0), v_max)])

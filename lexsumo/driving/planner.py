@@ -41,7 +41,7 @@ import numpy as np
 import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
 from lexsumo.core.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_factory
 from lexsumo.core.solvers import METHODS, make_solver
-from lexsumo.driving.dynamics import VehicleParams, input_bounds, rollout_fine
+from lexsumo.driving.dynamics import VehicleParams, input_bounds, rollout_fine, step_np
 from lexsumo.driving.rules.driving import PAPER_RULES
 from lexsumo.driving.scene import Scene
 
@@ -220,25 +220,6 @@ def window_lanes(scene: Scene, radius: float, points: int) -> Scene:
     return scene._replace(lane_xy=a + frac[..., None] * d)
 
 
-def _np_step(s: np.ndarray, a: float, delta: float, dt: float, p: VehicleParams) -> np.ndarray:
-    """``dynamics.step`` in numpy (host side, no dispatch): exact arc under ``(a, δ)``."""
-    x, y, yaw, v0 = s
-    v1 = v0 + a * dt
-    if abs(a) < 1e-4:
-        dist = min(max(v0 + 0.5 * a * dt, 0.0), p.v_max) * dt
-    else:
-        def g(w: float) -> float:
-            return 0.0 if w <= 0 else (0.5 * w * w if w <= p.v_max
-                                       else 0.5 * p.v_max**2 + p.v_max * (w - p.v_max))
-        dist = (g(v1) - g(v0)) / a
-    beta = np.arctan(p.l_r / (p.l_f + p.l_r) * np.tan(delta))
-    dyaw = np.sin(beta) / p.l_r * dist
-    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
-    ang = yaw + beta + 0.5 * dyaw
-    return np.array([x + chord * np.cos(ang), y + chord * np.sin(ang), yaw + dyaw,
-                     min(max(v1, 0.0), p.v_max)])
-
-
 def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
                       lookahead_s: float = 1.0, lookahead_min: float = 6.0) -> np.ndarray:
     """A deterministic start ``u (2T,)``: follow the route lane nearest the ego.
@@ -289,7 +270,7 @@ def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
                               -p.delta_max, p.delta_max))
         a = float(np.clip((v_target - s[3]) / (steps * dt), p.a_min, p.a_max))
         u.extend([a, delta])
-        s = _np_step(s, a, delta, dt, p)
+        s = step_np(s, a, delta, dt, p, libm=False)
     return np.asarray(u, np.float64)
 
 

@@ -15,6 +15,7 @@ from lexsumo.driving.dynamics import (
     rollout_fine,
     slip_angle,
     step,
+    step_np,
 )
 
 P = VehicleParams()
@@ -130,3 +131,19 @@ def test_vehicle_params_validation() -> None:
     assert VehicleParams.from_dict({"mass": 1200}).mass == 1200.0
     with pytest.raises(ValueError, match="substeps"):
         rollout_fine(jnp.zeros(4), jnp.zeros(2), 0.5, P, 0)
+
+
+@pytest.mark.parametrize("libm", [True, False])
+def test_numpy_step_matches_jax_step(libm: bool) -> None:
+    """step_np is the host twin of step: same state on random inputs (both trig sets),
+    including |a| below the midpoint-rule threshold, standstill and v_max saturation."""
+    rng = np.random.default_rng(0)
+    for p in (P, VehicleParams(l_f=1.1, l_r=1.6, v_max=13.9)):
+        for _ in range(200):
+            s = np.array([*rng.normal(0, 50, 2), rng.uniform(-4, 4),
+                          rng.choice([0.0, rng.uniform(0, 22)])])
+            a = float(rng.choice([0.0, 1e-5, -1e-5, rng.uniform(-6, 3)]))
+            d, dt = float(rng.uniform(-0.5, 0.5)), float(rng.choice([0.1, 0.5]))
+            got = step_np(s, a, d, dt, p, libm=libm)
+            assert got.shape == (4,)
+            np.testing.assert_allclose(got, np.asarray(step(s, a, d, dt, p)), rtol=0, atol=1e-11)
