@@ -31,7 +31,7 @@ from scipy import stats as st
 from lexsumo.core.rulebook import RANK_TOL
 
 __all__ = ["TOL", "GROUP", "mean_ci", "episodes", "run_stats", "rule_run_stats",
-           "group_summary", "rule_summary", "rank_distribution", "plan_time",
+           "group_summary", "rule_summary", "rank_distribution", "planned_mask", "plan_time",
            "baseline_comparison", "Stats", "compute"]
 
 TOL = RANK_TOL
@@ -99,6 +99,12 @@ def _best_rank(steps: pd.DataFrame) -> pd.Series:
     return steps.groupby(key, sort=False)["rank"].transform("max")
 
 
+def _mean_planned(g: pd.DataFrame) -> float:
+    v = g.loc[planned_mask(g), "plan_ms"].to_numpy(float) if "plan_ms" in g else np.array([])
+    v = v[np.isfinite(v)]
+    return float(v.mean()) if v.size else float("nan")
+
+
 def run_stats(steps: pd.DataFrame, rules: list[str], tol: float = TOL) -> pd.DataFrame:
     """One row per run: n_steps, dt, sim_time, collisions (episodes of ``collision``),
     collided, fallback_share, mean_plan_ms, mean_rank, min_rank, all_satisfied_share
@@ -117,8 +123,7 @@ def run_stats(steps: pd.DataFrame, rules: list[str], tol: float = TOL) -> pd.Dat
             collided=bool(coll.any()),
             fallback_share=float(g["fallback"].astype(float).mean()) if "fallback" in g
             else float("nan"),
-            mean_plan_ms=float(np.nanmean(g["plan_ms"])) if "plan_ms" in g and n
-            and g["plan_ms"].notna().any() else float("nan"),
+            mean_plan_ms=_mean_planned(g),
             mean_rank=float(rank.mean()), min_rank=float(rank.min()),
             all_satisfied_share=float(ok.mean()),
             at_best_rank_share=float((rank >= g["_best"].to_numpy(float)).mean()),
@@ -201,18 +206,30 @@ def _by_run_id(steps: pd.DataFrame):
         yield rid, g.sort_values("time", kind="stable")
 
 
+def planned_mask(steps: pd.DataFrame) -> np.ndarray:
+    """Steps where a plan was made: ``planned`` if present, else ``plan_ms > 0``."""
+    if "planned" in steps:
+        return steps["planned"].fillna(False).to_numpy(bool)
+    if "plan_ms" in steps:
+        return steps["plan_ms"].fillna(0).to_numpy(float) > 0
+    return np.zeros(len(steps), bool)
+
+
 def plan_time(steps: pd.DataFrame) -> pd.DataFrame:
-    """Per scenario x variant x method: plan_ms p50, p90, p99, mean, max over all steps."""
+    """Per scenario x variant x method: plan_ms p50, p90, p99, mean, max over the
+    planned steps (``planned_steps`` = 0 and NaN statistics: no plans, e.g. ``sumo``)."""
     rows = []
+    steps = steps.assign(_planned=planned_mask(steps))
     for key, g in steps.groupby(GROUP, sort=True):
-        v = g["plan_ms"].to_numpy(float) if "plan_ms" in g else np.array([])
+        v = g.loc[g["_planned"], "plan_ms"].to_numpy(float) if "plan_ms" in g else np.array([])
         v = v[np.isfinite(v)]
         q = np.percentile(v, [50, 90, 99]) if v.size else [np.nan] * 3
-        rows.append({**dict(zip(GROUP, key, strict=True)), "steps": int(v.size),
+        rows.append({**dict(zip(GROUP, key, strict=True)), "planned_steps": int(v.size),
                      "p50": q[0], "p90": q[1], "p99": q[2],
                      "mean": float(v.mean()) if v.size else np.nan,
                      "max": float(v.max()) if v.size else np.nan})
-    return pd.DataFrame(rows, columns=[*GROUP, "steps", "p50", "p90", "p99", "mean", "max"])
+    return pd.DataFrame(rows, columns=[*GROUP, "planned_steps", "p50", "p90", "p99", "mean",
+                                       "max"])
 
 
 def baseline_comparison(rule_runs: pd.DataFrame, baseline: str) -> pd.DataFrame:

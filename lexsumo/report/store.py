@@ -22,16 +22,10 @@ from typing import Any
 
 import pandas as pd
 
+from lexsumo.schema import BOOL_COLUMNS, DEFAULT_RULES, META_COLUMNS, STEP_COLUMNS
+
 __all__ = ["STEP_COLUMNS", "DEFAULT_RULES", "find_run_dirs", "read_meta", "load_runs",
            "load_steps", "rule_names"]
-
-#: steps.parquet columns other than the per-rule violations
-STEP_COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "rank", "plan_ms",
-                "n_agents", "collision", "fallback", "sumo_collision", "route_s", "lat")
-#: the driving rulebook's rules in order (used when a run.json does not list its rules)
-DEFAULT_RULES = ("avoid_collision", "drivable_area", "speed_limit", "lane_centering", "progress")
-META_COLUMNS = ("run_id", "scenario", "method", "seed", "variant")
-
 
 def find_run_dirs(path: str | Path) -> list[Path]:
     """Run directories under ``path`` (itself, ``path/runs/*`` or any ``*/run.json``), sorted.
@@ -64,6 +58,44 @@ def _rules_of(meta: dict[str, Any]) -> list[str]:
     return names
 
 
+def _existing(path: Any, *bases: Path) -> str:
+    """``path`` as an existing file (absolute, or relative to one of ``bases``), else ""."""
+    if not isinstance(path, str) or not path:
+        return ""
+    p = Path(path)
+    for cand in [p] if p.is_absolute() else [b / p for b in bases]:
+        if cand.is_file():
+            return str(cand.resolve())
+    return ""
+
+
+def network_of(data: dict[str, Any], run_dir: Path) -> str:
+    """The run's .net.xml: run.json ``network``, else its scenario file's; "" if unknown."""
+    net = _existing(data.get("network"), run_dir, Path.cwd())
+    sf = data.get("scenario_file")
+    if net or not isinstance(sf, str) or not Path(sf).is_file():
+        return net
+    import tomllib
+
+    try:
+        spec = tomllib.loads(Path(sf).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return ""
+    return _existing((spec.get("scenario") or {}).get("network"), Path(sf).parent)
+
+
+def _num(v: Any) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+#: run.json ``tripinfo`` keys (SUMO's tripinfo attributes) -> runs table columns (SI)
+TRIPINFO = {"duration": "travel_time_s", "timeLoss": "time_loss_s",
+            "waitingTime": "trip_waiting_time_s", "waitingCount": "trip_waiting_count"}
+
+
 def read_meta(run_dir: str | Path) -> dict[str, Any]:
     """The run's metadata as a flat dict (``run.json`` + the batch's id, parameters)."""
     d = Path(run_dir)
@@ -88,6 +120,10 @@ def read_meta(run_dir: str | Path) -> dict[str, Any]:
         "rules": _rules_of(data),
         "summary": data.get("summary") or {},
         "path": str(d),
+        "network": network_of(data, d),
+        "compile_s": _num(data.get("compile_s")),
+        "tripinfo": {col: _num((data.get("tripinfo") or {}).get(key))
+                     for key, col in TRIPINFO.items()},
     }
 
 
@@ -115,7 +151,8 @@ def load_runs(path: str | Path) -> pd.DataFrame:
             n_steps = pq.ParquetFile(steps_file).metadata.num_rows
         row = {k: m[k] for k in ("run_id", "scenario", "method", "seed", "variant", "status",
                                  "error", "end_reason")}
-        row.update(n_steps=n_steps, rules=",".join(m["rules"]), path=m["path"])
+        row.update(n_steps=n_steps, rules=",".join(m["rules"]), path=m["path"],
+                   network=m["network"], compile_s=m["compile_s"], **m["tripinfo"])
         row.update(m["params"])
         rows.append(row)
     df = pd.DataFrame(rows)
@@ -124,6 +161,15 @@ def load_runs(path: str | Path) -> pd.DataFrame:
         raise ValueError(f"{path}: run id {dup!r} appears in more than one directory")
     return df.sort_values(["scenario", "variant", "method", "seed"], kind="stable",
                           ignore_index=True)
+
+
+def _with_planned(df: pd.DataFrame) -> pd.DataFrame:
+    """Bool columns as bool; ``planned`` added (``plan_ms > 0``) for runs older than it."""
+    for c in BOOL_COLUMNS & set(df.columns):
+        df[c] = df[c].fillna(False).astype(bool)
+    if "planned" not in df.columns and "plan_ms" in df.columns:
+        df["planned"] = df["plan_ms"].fillna(0).to_numpy(float) > 0
+    return df
 
 
 def load_steps(path: str | Path, *, status: str | None = "ok",
@@ -138,7 +184,7 @@ def load_steps(path: str | Path, *, status: str | None = "ok",
         m = read_meta(d)
         if (status is not None and m["status"] != status) or not (d / "steps.parquet").is_file():
             continue
-        df = pd.read_parquet(d / "steps.parquet", columns=columns)
+        df = _with_planned(pd.read_parquet(d / "steps.parquet", columns=columns))
         meta = {k: m[k] for k in META_COLUMNS}
         meta.update(m["params"])
         param_keys.update(m["params"])
