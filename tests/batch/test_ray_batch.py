@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import secrets
 import signal
 import socket
 import subprocess
@@ -25,6 +26,9 @@ from _batch_helpers import RUNNER, TESTS, eight_run_spec, local_batch, run_resul
 pytestmark = pytest.mark.ray
 
 VENV_BIN = Path(sys.executable).parent
+# Ray >= 2.5x starts clusters with token authentication: one token for the test cluster,
+# its workers and the driver (all through the environment)
+TOKEN = secrets.token_hex(32)
 
 
 def _free_port() -> int:
@@ -49,6 +53,7 @@ def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     env["RAY_USAGE_STATS_ENABLED"] = "0"
+    env["RAY_AUTH_TOKEN"] = TOKEN
     # keep every address on loopback: Ray otherwise swaps 127.0.0.1 for the node's IP
     # and its GCS listens on all interfaces
     env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
