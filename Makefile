@@ -2,17 +2,23 @@
 PY ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
+# the demo needs only the package (JAX, SUMO wheels); tests add the dev tools and Ray
+BASE := $(VENV)/.installed-base
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench figures networks clean
 
-$(STAMP): pyproject.toml
+$(BASE): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --upgrade --quiet pip
+	$(BIN)/python -m pip install --quiet -e .
+	touch $(BASE)
+
+$(STAMP): $(BASE)
 	$(BIN)/python -m pip install --quiet -e '.[dev,ray]'
 	touch $(STAMP)
 
-demo: $(STAMP)
+demo: $(BASE)
 	$(BIN)/lexsumo run scenarios/jaywalker_infeasible.toml --method time-scale --out out/demo
 	$(BIN)/lexsumo report out/demo -o out/demo/report.html
 
@@ -29,7 +35,7 @@ bench: $(STAMP)
 	$(BIN)/lexsumo bench sim --json out/bench_sim.json
 	$(BIN)/lexsumo bench batch --json out/bench_batch.json
 
-figures: $(STAMP)
+figures: $(BASE)
 	$(BIN)/lexsumo figures --out out/figures
 
 networks: $(STAMP)

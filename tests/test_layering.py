@@ -145,3 +145,35 @@ def test_import_lexsumo_loads_no_sumo_ray_or_matplotlib() -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]", out.stdout + out.stderr
+
+
+MAX_MODULE_LINES = 400
+MAX_FUNCTION_LINES = 80
+
+
+def _own_lines(node: ast.AST) -> int:
+    """Lines of a function body, minus those of functions/classes nested inside it."""
+    total = node.end_lineno - node.lineno + 1
+    for child in ast.walk(node):
+        if child is not node and isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef
+                                            | ast.ClassDef | ast.Lambda):
+            if isinstance(child, ast.Lambda):
+                continue
+            total -= child.end_lineno - child.lineno + 1
+    return total
+
+
+def test_modules_and_functions_stay_small() -> None:
+    long_modules, long_functions = [], []
+    for path in sorted(PKG.rglob("*.py")):
+        rel = path.relative_to(PKG)
+        src = path.read_text()
+        if src.count("\n") > MAX_MODULE_LINES:
+            long_modules.append(f"{rel} ({src.count(chr(10))} lines)")
+        for node in ast.walk(ast.parse(src)):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                n = _own_lines(node)
+                if n > MAX_FUNCTION_LINES:
+                    long_functions.append(f"{rel}:{node.lineno} {node.name} ({n} lines)")
+    assert not long_modules, f"modules over {MAX_MODULE_LINES} lines: {long_modules}"
+    assert not long_functions, f"functions over {MAX_FUNCTION_LINES} lines: {long_functions}"
