@@ -33,8 +33,8 @@ class _StubPlan:
 class StubPlanner:
     """Lane keeping at a target speed: steers towards the nearest route lane's centre.
 
-    Implements the Planner surface the SUMO layer uses (plan, evaluate_motion,
-    rule_names, config.dt, config.vehicle) so the runtime can be tested without JAX
+    Satisfies ``lexsumo.driving.interface.PlannerLike`` (plan, evaluate_motion, rank,
+    reset, rule_names, config.dt, config.vehicle) so the runtime can be tested without JAX
     solves; ``evaluate_motion`` reports |lateral offset from the nearest ok lane|
     as ``lane_centering`` and 0 elsewhere.
     """
@@ -91,6 +91,9 @@ class StubPlanner:
 
     def rank(self, v) -> int:
         return 4
+
+    def reset(self) -> None:
+        self.scenes.clear()
 
 
 @pytest.fixture

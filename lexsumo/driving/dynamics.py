@@ -167,10 +167,8 @@ def step_np(s: np.ndarray, a: float, delta: float, dt: float, params: VehiclePar
         return 0.5 * w * w if w <= v_max else 0.5 * v_max * v_max + v_max * (w - v_max)
 
     v1 = v0 + a * dt
-    if abs(a) < _A_EPS:
-        dist = min(max(v0 + 0.5 * a * dt, 0.0), v_max) * dt
-    else:
-        dist = (g(v1) - g(v0)) / a
+    small = abs(a) < _A_EPS
+    dist = min(max(v0 + 0.5 * a * dt, 0.0), v_max) * dt if small else (g(v1) - g(v0)) / a
     beta = atan(params.l_r / (params.l_f + params.l_r) * tan(delta))
     dyaw = sin(beta) / params.l_r * dist
     chord = dist * np.sinc(dyaw / (2.0 * np.pi))  # np.sinc(z) = sin(pi z)/(pi z)

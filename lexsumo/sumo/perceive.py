@@ -10,9 +10,8 @@ deceleration meets it) at the ego's position along them; other lanes SUMO's limi
 
 SUMO conventions handled here:
 
-* ``getPosition`` of a vehicle is its FRONT bumper centre; the Scene wants the
-  footprint centre, so vehicles are shifted back by ``length / 2`` along the heading.
-* SUMO angles are navigational degrees (0 = north, clockwise): ``yaw = radians(90 - angle)``.
+* ``getPosition`` of a vehicle is its FRONT bumper centre and SUMO angles are
+  navigational degrees: both are converted by :mod:`lexsumo.sumo.convert`.
 * A person moved by ``person.moveToXY`` (scripted jaywalker) reports a speed that
   depends on its stage (0 while walking a stage, the jump while waiting), so person
   velocities are finite differences of successive positions when available.
@@ -38,6 +37,7 @@ from lexsumo.driving.scene import (
     vec_world_to_local,
     world_to_local,
 )
+from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
 from lexsumo.sumo.network import NetworkGeometry, RoutePath, crop_polyline, project
 
 PERSON_MASS = 75.0  # kg
@@ -53,16 +53,6 @@ REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
-
-
-def yaw_from_angle(angle_deg: float) -> float:
-    """SUMO navigational degrees -> yaw rad CCW from +x, wrapped to (-pi, pi]."""
-    return math.remainder(math.radians(90.0 - angle_deg), 2 * math.pi)
-
-
-def angle_from_yaw(yaw: float) -> float:
-    """yaw rad CCW from +x -> SUMO navigational degrees in [0, 360)."""
-    return (90.0 - math.degrees(yaw)) % 360.0
 
 
 @dataclass
@@ -221,7 +211,7 @@ class Perception:
             speed = r[tc.VAR_SPEED]
             if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
-                x, y = px - 0.5 * length * c, py - 0.5 * length * s
+                x, y = centre_from_front(px, py, yaw, length)
                 vx, vy = speed * c, speed * s
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE

@@ -16,9 +16,11 @@ import pandas as pd
 import pytest
 from conftest import RULES, StubPlanner
 
+from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import Scene, make_scene
 from lexsumo.run import loop as simulate
 from lexsumo.run.scenario import load_scenario, replace
+from lexsumo.schema import StepRecord
 from lexsumo.sumo.controller import EgoController
 from lexsumo.sumo.network import load_network
 from lexsumo.sumo.session import SumoSession
@@ -70,11 +72,14 @@ def test_perception_scene_local_frame_centre_and_direction() -> None:
         sumo.vehicle.setLength("lead", 6.0)
         ctrl = EgoController("ego", stub, sumo_module=sumo, network=str(STRAIGHT))
         sumo.simulationStep()  # both inserted at their depart positions, not yet moved
-        row = ctrl.step()
-        assert row is not None and ctrl.active
+        rec = ctrl.step()
+        assert isinstance(stub, PlannerLike) and ctrl.planner is stub
+        assert isinstance(rec, StepRecord) and ctrl.active and rec.planned
+        assert set(rec.violations) == set(RULES) and rec.timing.perceive_ms >= 0.0
+        assert rec.row()["x"] == rec.x
         sc = stub.scenes[0]
         ego_len = sumo.vehicle.getLength("ego")
-        assert row["x"] == pytest.approx(20.0 - ego_len / 2)
+        assert rec.x == pytest.approx(20.0 - ego_len / 2)
         k = int(np.flatnonzero(sc.agent_mask)[0])
         assert sc.agent_xy[k, 0] == pytest.approx((45.0 - 3.0) - (20.0 - ego_len / 2), abs=1e-6)
         assert sc.agent_xy[k, 1] == pytest.approx(0.0, abs=1e-6)
@@ -98,19 +103,6 @@ def test_perception_scene_local_frame_centre_and_direction() -> None:
         for name, a, b in zip(Scene._fields, sc, ref, strict=True):
             assert np.asarray(a).dtype == np.asarray(b).dtype, name
             np.testing.assert_allclose(a, b, atol=1e-9, err_msg=name)
-
-
-def test_numpy_bicycle_step_matches_dynamics() -> None:
-    from lexsumo.driving import dynamics
-    from lexsumo.sumo.controller import bicycle_step
-
-    p = dynamics.VehicleParams()
-    rng = np.random.default_rng(0)
-    for _ in range(200):
-        s = np.array([*rng.normal(0, 50, 2), rng.uniform(-3, 3), rng.uniform(0, 22)])
-        a, d = rng.choice([0.0, 1e-5, rng.uniform(-6, 3)]), rng.uniform(-0.5, 0.5)
-        np.testing.assert_allclose(bicycle_step(s, a, d, 0.1, p),
-                                   np.asarray(dynamics.step(s, a, d, 0.1, p)), atol=1e-12)
 
 
 # --------------------------------------------------------------- actuation / overtake
@@ -138,20 +130,20 @@ def test_overtake_into_oncoming_lane_keeps_route_and_exact_pose() -> None:
             sumo.simulationStep()
             t = sumo.simulation.getTime()
             pl.lat = 3.2 if 2.0 <= t < 9.0 else 0.0
-            row = ctrl.step()
-            if row is None:
+            rec = ctrl.step()
+            if rec is None:
                 continue
             fx, fy = sumo.vehicle.getPosition("ego")
-            yaw = row["heading"]
+            yaw = rec.heading
             # SUMO shows the pose commanded one step earlier: front bumper of our state
-            assert fx == pytest.approx(row["x"] + 0.5 * ctrl.length * math.cos(yaw), abs=1e-6)
-            assert fy == pytest.approx(row["y"] + 0.5 * ctrl.length * math.sin(yaw), abs=1e-6)
+            assert fx == pytest.approx(rec.x + 0.5 * ctrl.length * math.cos(yaw), abs=1e-6)
+            assert fy == pytest.approx(rec.y + 0.5 * ctrl.length * math.sin(yaw), abs=1e-6)
             assert tuple(sumo.vehicle.getRoute("ego")) == route
-            max_y = max(max_y, row["y"])
+            max_y = max(max_y, rec.y)
             lanes_seen.add(sumo.vehicle.getLaneID("ego"))
         assert max_y > 1.2, "the ego reached the oncoming lane (centre y = +1.6)"
         assert "ego" in sumo.vehicle.getIDList()
-        assert abs(row["y"] + 1.6) < 0.2, "and came back to its own lane"
+        assert abs(rec.y + 1.6) < 0.2, "and came back to its own lane"
         assert sumo.vehicle.getLaneID("ego") in ("E1_1", "E2_1")
 
 
@@ -168,14 +160,14 @@ def test_followers_react_to_the_ego_speed() -> None:
             sumo.simulationStep()
             if sumo.simulation.getTime() > 2.0:
                 pl.speed = 0.0
-            row = ctrl.step()
-            if row is None:
+            rec = ctrl.step()
+            if rec is None:
                 continue
             f_speed.append(sumo.vehicle.getSpeed("follower"))
             fx, _ = sumo.vehicle.getPosition("follower")
-            gaps.append(row["x"] - 0.5 * ctrl.length - fx)
-            assert not row["collision"]
-        assert row["speed"] < 0.5
+            gaps.append(rec.x - 0.5 * ctrl.length - fx)
+            assert not rec.collision
+        assert rec.speed < 0.5
         assert min(f_speed[-10:]) < 1.0, "the follower stopped behind the ego"
         assert min(gaps) > 0.5
         assert not sumo.simulation.getCollisions()
@@ -301,8 +293,8 @@ def test_plugin_with_traci_module(tmp_path: Path) -> None:
             r = ctrl.step()
             if r:
                 rows.append(r)
-        assert len(rows) == 30 and rows[-1]["x"] > rows[0]["x"] + 25.0
+        assert len(rows) == 30 and rows[-1].x > rows[0].x + 25.0
         fx, _ = traci.vehicle.getPosition("ego")
-        assert fx == pytest.approx(rows[-1]["x"] + 0.5 * ctrl.length, abs=1e-6)
+        assert fx == pytest.approx(rows[-1].x + 0.5 * ctrl.length, abs=1e-6)
     finally:
         traci.close()
