@@ -9,6 +9,8 @@ Methods (``METHODS``):
   * ``"preemptive"``: N sequential scipy SLSQP solves (``lexsumo.core.preemptive``).
   * ``"weighted-sum"``: descent on ``Σ w_j L_j`` (``weights`` per level, default 1).
   * ``"dws"``: descent on ``-R(ρ)``, the DWS reward of Veer et al. (``lexsumo.core.scalarise``).
+  * ``"lex-polish"``: ``"time-scale"``, then a lexicographic polish of the best start
+    (``lexsumo.core.polish``; options ``polish_iters``, ``polish_ls``).
 
 Line search, schedules and termination conditions: see ``lexsumo.core.descent``.
 
@@ -48,9 +50,10 @@ import jax.numpy as jnp
 import numpy as np
 
 from lexsumo.core.descent import DescentConfig, descend
+from lexsumo.core.polish import POLISH_OPTIONS, polish_best
 from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
 
-METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws")
+METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws", "lex-polish")
 
 __all__ = ["METHODS", "SolveResult", "Solver", "make_solver", "solve", "select_best"]
 
@@ -70,6 +73,9 @@ DEFAULTS = {
     "weighted-sum": {"max_iter": 300},
     "dws": {"max_iter": 300},
 }
+# lex-polish: the time-scale schedule (its defaults), then a lexicographic polish
+OPTIONS["lex-polish"] = OPTIONS["time-scale"] + POLISH_OPTIONS
+DEFAULTS.setdefault("lex-polish", DEFAULTS["time-scale"])
 
 
 @dataclass
@@ -150,7 +156,7 @@ def _descent_config(rb: Rulebook, method: str, opts: dict[str, Any]) -> DescentC
     kw = {k: v for k, v in opts.items() if k in names}
     kw["n_levels"] = rb.n_levels
     kw["history"] = bool(opts.get("history", False))
-    if method == "time-scale":
+    if method in ("time-scale", "lex-polish"):
         kw.update(objective="candidate", schedule=opts.get("schedule", "geometric"))
     elif method == "central-path":
         kw.update(objective="candidate", schedule="central-path")
@@ -285,6 +291,8 @@ class Solver:
         viol = jax.vmap(lambda x: rb.eval_jax(x, data))(out["x"])
         out["violations"] = viol
         out["best"] = select_best(out["lv"], out["f"], self.tol)
+        if self.method == "lex-polish":
+            out = polish_best(out, level_fn, off, scl, zlo, zhi, self.opts, rb, data)
         return out
 
     def check(self, x0: Any, data: Any = None) -> np.ndarray:
