@@ -3,7 +3,9 @@
 * :func:`rule_violation` - per-rule violated share by method (mean, 95% CI over seeds)
 * :func:`rank_histogram` - share of time at each rank, by method
 * :func:`plan_time` - plan-time distribution (ms) by method
-* :func:`trajectories` - example x/y trajectories (lowest seed of each method)
+* :func:`baseline_difference` - paired difference to the baseline per rule (95 % CI)
+
+The map and per-run time series are in :mod:`lexsumo.report.maps`.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["rule_violation", "rank_histogram", "plan_time", "trajectories"]
+__all__ = ["rule_violation", "rank_histogram", "plan_time", "baseline_difference"]
 
 PANEL_W, PANEL_H = 6.4, 3.2
 
@@ -87,15 +89,25 @@ def rank_histogram(ranks: pd.DataFrame, n_levels: int) -> bytes:
     return _png(fig)
 
 
+def _planned(g: pd.DataFrame) -> pd.Series:
+    if "planned" in g:
+        return g["planned"].fillna(False).astype(bool)
+    return g["plan_ms"].fillna(0) > 0
+
+
 def plan_time(steps: pd.DataFrame) -> bytes:
-    """Box plots of plan_ms per method (log scale), one panel per scenario."""
+    """Box plots of plan_ms of the planned steps per method (log scale), one panel per
+    scenario; a method without plans is labelled "no plans"."""
     groups = list(_groups(steps))
     fig, axes = _panels(max(len(groups), 1))
     for ax, (title, g) in zip(axes, groups, strict=False):
         methods = _methods(g)
-        data = [g.loc[g["method"] == m, "plan_ms"].dropna().to_numpy(float) for m in methods]
-        data = [d[d > 0] if (d > 0).any() else np.array([np.nan]) for d in data]
-        ax.boxplot(data, tick_labels=methods, showfliers=False, whis=(1, 99))
+        data = [g.loc[(g["method"] == m) & planned, "plan_ms"].dropna().to_numpy(float)
+                for m, planned in ((m, _planned(g)) for m in methods)]
+        labels = [m if d.size else f"{m}\n(no plans)" for m, d in zip(methods, data,
+                                                                      strict=True)]
+        data = [d if d.size else np.array([np.nan]) for d in data]
+        ax.boxplot(data, tick_labels=labels, showfliers=False, whis=(1, 99))
         if any(np.isfinite(d).any() for d in data):
             ax.set_yscale("log")
         ax.set_ylabel("plan time (ms), whiskers p1-p99")
@@ -104,21 +116,24 @@ def plan_time(steps: pd.DataFrame) -> bytes:
     return _png(fig)
 
 
-def trajectories(steps: pd.DataFrame) -> bytes:
-    """x/y of the lowest-seed run of each method, one panel per scenario (world frame)."""
-    groups = list(_groups(steps))
+def baseline_difference(comparison: pd.DataFrame, rules: list[str], baseline: str) -> bytes:
+    """Per scenario: method - baseline violated share per rule, paired by seed (95 % CI)."""
+    groups = list(_groups(comparison))
     fig, axes = _panels(max(len(groups), 1))
     for ax, (title, g) in zip(axes, groups, strict=False):
-        seed = int(g["seed"].min())
-        for m in _methods(g):
-            r = g[(g["method"] == m) & (g["seed"] == seed)].sort_values("time")
-            ax.plot(r["x"], r["y"], lw=1.2, label=m)
-            if "collision" in r and (r["collision"].astype(float) > 0).any():
-                c = r[r["collision"].astype(float) > 0]
-                ax.plot(c["x"], c["y"], "kx", ms=6)
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        ax.set_title(f"{title}, seed {seed} (x = collision)", fontsize=10)
-        ax.legend(fontsize=7, ncols=3)
+        methods = _methods(g)
+        y = np.arange(len(rules))[::-1]
+        step = 0.8 / max(len(methods), 1)
+        for i, m in enumerate(methods):
+            gm = g[g["method"] == m].set_index("rule").reindex(rules)
+            err = gm["diff_ci95"].to_numpy(float)
+            ax.errorbar(gm["diff_mean"], y + (i - (len(methods) - 1) / 2) * step,
+                        xerr=np.where(np.isfinite(err), err, 0), fmt="o", capsize=3,
+                        color=f"C{i}", label=m)
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlim(-1.05, 1.05)
+        ax.set_yticks(y, rules, fontsize=8)
+        ax.set_xlabel(f"share of time violated: method - {baseline} (95 % CI, clipped)")
+        ax.set_title(title, fontsize=10)
+        ax.legend(fontsize=7)
     return _png(fig)

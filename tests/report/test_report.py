@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import base64
 import io
+import re
+import subprocess
+import sys
 from html.parser import HTMLParser
 
 import matplotlib.image as mpimg
@@ -26,6 +29,7 @@ class _Checker(HTMLParser):
         self.errors: list[str] = []
         self.tables: dict[str, list[list[str]]] = {}
         self.images: list[str] = []
+        self.alts: list[str] = []
         self._table: str | None = None
         self._cell: list[str] | None = None
 
@@ -33,6 +37,7 @@ class _Checker(HTMLParser):
         a = dict(attrs)
         if tag == "img":
             self.images.append(a.get("src", ""))
+            self.alts.append(a.get("alt", ""))
         if tag in VOID:
             return
         self.stack.append(tag)
@@ -93,7 +98,12 @@ def test_html_parses_and_holds_a_table_per_scenario_and_method(report):
 def test_every_embedded_image_decodes(report):
     _, files = report
     p = _parse(files["html"])
-    assert len(p.images) == 4
+    # map, rank distribution, rule violation, baseline, plan time + a time series per method
+    assert len(p.images) == 7
+    names = ("map ", "rank distribution", "rule violation", "baseline ", "plan time",
+             "time series ")
+    assert [next(n for n in names if a.startswith(n)) for a in p.alts].count("time series ") == 2
+    assert {n for n in names for a in p.alts if a.startswith(n)} == set(names)
     for src in p.images:
         assert src.startswith("data:image/png;base64,")
         raw = base64.b64decode(src.split(",", 1)[1], validate=True)
@@ -106,15 +116,27 @@ def test_markdown_and_csv_tables(report):
     _, files = report
     md = files["md"].read_text()
     assert "### s · m1" in md and "| r1 | 0.250 ± 3.177 |" in md
-    for name in ("runs", "summary", "rules", "episodes", "ranks", "plan_time", "baseline"):
+    for name in ("runs", "summary", "rules", "episodes", "ranks", "plan_time", "baseline",
+                 "traffic", "events"):
         assert files[f"csv_{name}"].is_file()
+        text = files[f"csv_{name}"].read_text()
+        assert not re.search(r"\d\.\d{9,}", text), name  # rounded (no 6.3999999999999995)
+        assert not re.search(r"_[xy](,|$)", text.splitlines()[0]), name  # no merge leftovers
     eps = pd.read_csv(files["csv_episodes"])
     assert len(eps) == 4  # A: r1 x2, r2 x1; B: r2 x1
     runs = pd.read_csv(files["csv_runs"])
     assert set(runs["run_id"]) == {"A", "B", "C", "F"}
+    assert runs.set_index("run_id").loc["A", "sim_time_s"] == pytest.approx(0.6)  # SI name
+    assert "n_steps" in runs and "compile_s" not in runs  # no run.json has compile_s
+    pt = pd.read_csv(files["csv_plan_time"])
+    assert {"p50_ms", "planned_steps"} <= set(pt.columns)
+    ev = pd.read_csv(files["csv_events"])
+    assert list(ev["event"]) == ["collision", "collision"]  # A: steps 2-3 and 5
+    assert list(ev["time_s"]) == pytest.approx([0.2, 0.5])
     figs = files["html"].parent / "report_figures"
-    assert sorted(p.name for p in figs.iterdir()) == [
-        "plan_time.png", "rank_histogram.png", "rule_violation.png", "trajectories.png"]
+    assert {"map.png", "rank_distribution.png", "baseline.png", "series_A.png",
+            "series_B.png"} <= {p.name for p in figs.iterdir()}
+    assert "![map of the ego trajectories" in md
 
 
 def test_report_of_one_run_dir_via_cli(report, tmp_path, capsys):
@@ -133,3 +155,29 @@ def test_bad_report_input_exits_2(report, tmp_path, capsys):
     assert main(["report", str(root), "-o", str(tmp_path / "r.html"), "--baseline", "x"]) == 2
     err = capsys.readouterr().err
     assert "--baseline 'x'" in err and "m1, m2" in err and len(err.strip().splitlines()) == 1
+
+
+def test_plotly_js_inlined_once_and_two_interactive_figures(report):
+    _, files = report
+    page = files["html"].read_text(encoding="utf-8")
+    assert len(re.findall(r"plotly\.js v\d", page)) == 1  # the bundle's banner
+    assert 'id="map-interactive"' in page and 'id="series-interactive"' in page
+    assert "<script src=" not in page  # nothing fetched from the network
+    for ident in ("pick-scenario", "pick-method", "pick-seed"):
+        assert f'<select id="{ident}">' in page
+
+
+def test_empty_tables_are_not_written_and_the_report_says_so(tmp_path):
+    root = make_batch(tmp_path / "b", failed=False)
+    files = build_report(root, tmp_path / "out" / "r.html", baseline=None)
+    assert "csv_baseline" not in files and not (tmp_path / "out" / "r_baseline.csv").exists()
+    assert "not written as CSV: baseline" in files["html"].read_text(encoding="utf-8")
+    assert not any(p.stat().st_size == 0 for p in (tmp_path / "out").glob("*.csv"))
+
+
+def test_importing_the_report_loads_no_plotting_library():
+    code = ("import sys, lexsumo.report.html, lexsumo.report.sections;"
+            "print(sorted({'matplotlib', 'plotly'} & {m.split('.')[0] for m in sys.modules}))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"

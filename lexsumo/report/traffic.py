@@ -1,0 +1,93 @@
+"""Traffic measures per run and the events table (definitions in docs/REPORTS.md).
+
+* :func:`run_traffic` - per run: ``distance_m`` (path length of x, y), ``mean_speed_m_s``,
+  ``stops`` (transitions into speed < ``STOP_SPEED``), ``waiting_time_s`` (time below it),
+  and from run.json's ``tripinfo`` (SUMO's tripinfo attributes) ``travel_time_s``,
+  ``time_loss_s`` when any run has them; ``compile_s`` when any run reports it.
+* :func:`events` - collision events and signal/yield rule events (rules named like
+  ``traffic_light``, ``red_light``, ``yield``): one row per maximal run of steps.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pandas as pd
+
+from lexsumo.report.stats import RUN, TOL
+
+__all__ = ["STOP_SPEED", "SIGNAL_RULE", "run_traffic", "signal_rules", "events",
+           "group_traffic"]
+
+STOP_SPEED = 0.1  # m/s: below it the ego is stopped (SUMO's waiting threshold)
+SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield")
+TRIP_COLUMNS = ("travel_time_s", "time_loss_s")
+MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s")
+
+
+def _runs_of(mask: np.ndarray) -> list[tuple[int, int]]:
+    m = np.diff(np.concatenate([[0], np.asarray(mask, np.int8), [0]]))
+    return list(zip(np.flatnonzero(m == 1), np.flatnonzero(m == -1), strict=True))
+
+
+def _dt(t: np.ndarray) -> float:
+    return float(np.median(np.diff(t))) if t.size > 1 else 0.0
+
+
+def run_traffic(steps: pd.DataFrame, runs: pd.DataFrame | None = None) -> pd.DataFrame:
+    """One row per run of ``steps`` (see the module docstring); ``runs`` from load_runs."""
+    rows = []
+    for _, g in steps.groupby("run_id", sort=True):
+        g = g.sort_values("time", kind="stable")
+        t, v = g["time"].to_numpy(float), g["speed"].to_numpy(float)
+        xy = g[["x", "y"]].to_numpy(float)
+        low = v < STOP_SPEED
+        rows.append({**g.iloc[0][RUN].to_dict(),
+                     "distance_m": float(np.hypot(*np.diff(xy, axis=0).T).sum()),
+                     "mean_speed_m_s": float(v.mean()) if v.size else float("nan"),
+                     "stops": int(np.count_nonzero(low[1:] & ~low[:-1])),
+                     "waiting_time_s": float(low.sum() * _dt(t))})
+    out = pd.DataFrame(rows, columns=[*RUN, *MEASURES])
+    if runs is not None and len(out):
+        extra = [c for c in (*TRIP_COLUMNS, "compile_s")
+                 if c in runs and runs[c].notna().any()]
+        if extra:
+            out = out.merge(runs[["run_id", *extra]], on="run_id", how="left")
+    return out
+
+
+def group_traffic(traffic: pd.DataFrame) -> pd.DataFrame:
+    """Means of the traffic measures per scenario x variant x method (+ ``runs``)."""
+    cols = [c for c in traffic.columns if c not in RUN]
+    g = traffic.groupby(["scenario", "variant", "method"], sort=True)
+    return g[cols].mean().join(g.size().rename("runs")).reset_index()
+
+
+def signal_rules(steps: pd.DataFrame, rules: list[str]) -> list[str]:
+    """The rules of ``rules`` named like a traffic light / red light / yield rule."""
+    return [r for r in rules if SIGNAL_RULE.search(r) and r in steps]
+
+
+def events(steps: pd.DataFrame, rules: list[str], tol: float = TOL) -> pd.DataFrame:
+    """Collision and signal-rule events: run keys, event, time_s (first step), x_m, y_m,
+    duration_s, steps, max_violation (NaN for collisions)."""
+    cols = [*RUN, "event", "time_s", "x_m", "y_m", "duration_s", "steps", "max_violation"]
+    sig = signal_rules(steps, rules)
+    rows = []
+    for _, g in steps.groupby("run_id", sort=True):
+        g = g.sort_values("time", kind="stable")
+        t, dt = g["time"].to_numpy(float), _dt(g["time"].to_numpy(float))
+        x, y = g["x"].to_numpy(float), g["y"].to_numpy(float)
+        keys = g.iloc[0][RUN].to_dict()
+        masks = [("collision", g["collision"].to_numpy(bool), None)] if "collision" in g \
+            else []
+        masks += [(r, g[r].to_numpy(float) > tol, g[r].to_numpy(float)) for r in sig]
+        for name, mask, val in masks:
+            for a, b in _runs_of(mask):
+                rows.append({**keys, "event": name, "time_s": t[a], "x_m": x[a], "y_m": y[a],
+                             "duration_s": (b - a) * dt, "steps": int(b - a),
+                             "max_violation": float(val[a:b].max()) if val is not None
+                             else float("nan")})
+    return pd.DataFrame(rows, columns=cols).sort_values(
+        ["run_id", "time_s"], kind="stable", ignore_index=True)
