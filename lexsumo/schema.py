@@ -13,7 +13,7 @@ time of the plan made at this step (0 when none was made: see ``planned``).
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 #: the paper's rulebook (Table I), most important first
@@ -99,7 +99,8 @@ class RunRecord:
 
     ``summary`` is ``lexsumo.run.records.summarise``'s dict (steps, distance, collisions,
     violation maxima, timings); ``batch`` is added by a batch worker (run id, grid
-    parameters). A run directory is complete when its run.json exists.
+    parameters). A run directory is complete when its run.json exists. Written only by
+    ``lexsumo.run.records.write_run_json``.
     """
 
     scenario: str
@@ -119,6 +120,16 @@ class RunRecord:
         d = asdict(self)
         extra = d.pop("extra")
         return {**d, **extra}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any], **defaults: Any) -> RunRecord:
+        """A record from a run.json dict, ``defaults`` filling missing keys; keys that are
+        not fields go to ``extra`` (so ``to_json`` gives the same keys back)."""
+        merged = {"rules": [], "versions": {}, **defaults, **data}
+        names = {f.name for f in fields(cls)} - {"extra"}
+        known = {k: v for k, v in merged.items() if k in names}
+        extra = {k: v for k, v in merged.items() if k not in names}
+        return cls(**known, extra=extra)
 
     @classmethod
     def failed(cls, *, scenario: str, scenario_file: str | None, method: str,

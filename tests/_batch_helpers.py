@@ -1,6 +1,6 @@
 """Shared pieces of the batch tests: spec files, the run function, result comparison.
 
-``RUNNER`` is the real ``lexsumo.run.loop:run`` unless ``LEXSUMO_TEST_BATCH_RUNNER``
+``RUNNER`` is the real ``lexsumo.run.api:run_scenario`` unless ``LEXSUMO_TEST_BATCH_RUNNER``
 names another (``_fake_runner:run`` while the simulator is being built).
 """
 
@@ -20,7 +20,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).resolve().parent
 SCENARIOS = ROOT / "scenarios"
-RUNNER = os.environ.get("LEXSUMO_TEST_BATCH_RUNNER", "lexsumo.run.loop:run")
+RUNNER = os.environ.get("LEXSUMO_TEST_BATCH_RUNNER", "lexsumo.run.api:run_scenario")
 TIMING_COLUMNS = ("plan_ms",)  # wall-clock measurements: not part of a run's result
 
 

@@ -1,4 +1,4 @@
-"""A stand-in for ``lexsumo.run.loop.run`` writing the same files (tests of the batch layer).
+"""A stand-in for ``lexsumo.run.api.run_scenario`` writing the same files (batch tests).
 
 Deterministic in (scenario file, method, seed, overrides); no SUMO, no JAX.
 """
@@ -22,7 +22,7 @@ RULES = ["avoid_collision", "drivable_area", "speed_limit", "lane_centering", "p
 def run(scenario: Any, *, method: str | None = None, seed: int | None = None, out_dir: Any,
         overrides: dict[str, Any] | None = None, quiet: bool = True,
         progress: bool = False) -> dict[str, Any]:
-    """Write steps.parquet, fcd.xml and run.json like ``simulate.run``."""
+    """Write steps.parquet, fcd.xml and run.json like ``run_scenario``."""
     overrides = overrides or {}
     path = Path(scenario)
     raw = tomllib.loads(path.read_text()) if path.is_file() else {}

@@ -1,6 +1,7 @@
-"""Execution backends for ``lexsumo.batch.runner``: a local spawn process pool, or Ray tasks.
+"""Scheduling for ``lexsumo.batch.runner``: a local spawn process pool, or Ray tasks.
 
-Both are generators yielding one outcome dict per finished run (``run_id``, ``status``,
+Each task runs in a worker through ``lexsumo.batch.worker.execute_task``. Both are
+generators yielding one outcome dict per finished run (``run_id``, ``status``,
 ``error``, ``wall_s``), in completion order, after the run directory was committed.
 Workers compute single-threaded (one SUMO + one JAX per process, see ``WORKER_ENV``),
 so ``N`` workers on ``N`` cores do not oversubscribe them.
@@ -19,8 +20,8 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
-from lexsumo.batch.runner import TMP_PREFIX, commit_files, execute_run
-from lexsumo.batch.spec import RunTask
+from lexsumo.batch.spec import BatchTask
+from lexsumo.batch.worker import TMP_PREFIX, commit_files, execute_task, record_failure
 
 __all__ = ["iter_local", "iter_ray", "WORKER_ENV"]
 
@@ -58,7 +59,7 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
             p.terminate()
 
 
-def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
+def iter_local(tasks: list[BatchTask], runs_dir: Path, workers: int,
                isolate: bool = True) -> Iterator[dict[str, Any]]:
     """Run ``tasks`` in a ``spawn`` process pool of ``workers`` processes.
 
@@ -77,12 +78,12 @@ def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
         while pending:
             pool = ProcessPoolExecutor(max_workers=min(workers, len(pending)), mp_context=ctx,
                                        max_tasks_per_child=1 if isolate else None)
-            futures: dict[Future, RunTask] = {}
-            broken: list[RunTask] = []
+            futures: dict[Future, BatchTask] = {}
+            broken: list[BatchTask] = []
             try:
                 for t in pending:
                     attempts[t.run_id] += 1
-                    futures[pool.submit(execute_run, t, str(runs_dir))] = t
+                    futures[pool.submit(execute_task, t, str(runs_dir))] = t
                 pending = []
                 not_done = set(futures)
                 while not_done:
@@ -94,7 +95,7 @@ def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
                         except BrokenProcessPool:
                             broken.append(task)
                         except Exception as exc:  # e.g. an unpicklable result
-                            yield _record_failure(task, runs_dir, exc)
+                            yield record_failure(task, runs_dir, exc)
             except BaseException:
                 _terminate(pool)
                 raise
@@ -103,27 +104,10 @@ def iter_local(tasks: list[RunTask], runs_dir: Path, workers: int,
                 for tmp in runs_dir.glob(f"{TMP_PREFIX}{task.run_id}-*"):
                     shutil.rmtree(tmp, ignore_errors=True)
                 if attempts[task.run_id] >= MAX_ATTEMPTS:
-                    yield _record_failure(task, runs_dir, RuntimeError(
+                    yield record_failure(task, runs_dir, RuntimeError(
                         f"worker process died {attempts[task.run_id]} times"))
                 else:
                     pending.append(task)
-
-
-def _record_failure(task: RunTask, runs_dir: Path, exc: BaseException) -> dict[str, Any]:
-    """Commit a failed run for a task whose worker could not report by itself."""
-    import json
-
-    from lexsumo.batch.runner import _versions
-
-    data = {"scenario": task.scenario, "scenario_file": task.scenario_file,
-            "method": task.method, "seed": task.seed, "rules": [], "versions": _versions(),
-            "end_reason": "error", "status": "failed", "error": f"{type(exc).__name__}: {exc}",
-            "summary": {}, "batch": {"run_id": task.run_id, "scenario": task.scenario,
-                                     "params": task.params, "variant": task.variant,
-                                     "overrides": task.overrides, "runner": task.runner}}
-    outcome = {"run_id": task.run_id, "status": "failed", "error": data["error"], "wall_s": 0.0,
-               "files": {"run.json": json.dumps(data, indent=2, default=str).encode()}}
-    return commit_files(runs_dir, outcome)
 
 
 def _check_reachable(address: str, timeout: float = 5.0) -> None:
@@ -141,12 +125,12 @@ def _check_reachable(address: str, timeout: float = 5.0) -> None:
                          ) from None
 
 
-def _ray_execute(task: RunTask) -> dict[str, Any]:
+def _ray_execute(task: BatchTask) -> dict[str, Any]:
     """Ray task body: run in a node-local temporary directory, return the files."""
-    return execute_run(task, None)
+    return execute_task(task, None)
 
 
-def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
+def iter_ray(tasks: list[BatchTask], runs_dir: Path, address: str | None,
              workers: int | None = None, isolate: bool = True) -> Iterator[dict[str, Any]]:
     """Submit each task as a Ray task (``num_cpus=1``) and commit results as they finish.
 
@@ -184,7 +168,7 @@ def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
     remote = ray.remote(num_cpus=1, max_retries=1, max_calls=1 if isolate else 0)(
         _ray_execute).options(
         runtime_env={"env_vars": env})
-    refs: dict[Any, RunTask] = {}
+    refs: dict[Any, BatchTask] = {}
     try:
         refs = {remote.remote(t): t for t in tasks}
         not_done = list(refs)
@@ -195,7 +179,7 @@ def iter_ray(tasks: list[RunTask], runs_dir: Path, address: str | None,
                 try:
                     outcome = ray.get(ref)
                 except Exception as exc:  # worker crashed, task error outside the runner
-                    yield _record_failure(task, runs_dir, exc)
+                    yield record_failure(task, runs_dir, exc)
                     continue
                 yield commit_files(runs_dir, outcome)
     finally:

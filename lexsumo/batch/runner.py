@@ -14,36 +14,32 @@ raises is recorded with ``status = "failed"``, the error message and a traceback
 excerpt, and the batch goes on.
 
 The run function is named by a dotted path ``"module:function"`` (default
-``lexsumo.run.loop:run``) and called as
+``lexsumo.run.api:run_scenario``) and called as
 ``fn(scenario_file, method=, seed=, out_dir=, overrides=, quiet=True, progress=False)``.
+This module orchestrates (plan, manifest, progress); ``lexsumo.batch.backends`` schedules
+the tasks and ``lexsumo.batch.worker`` executes one.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import importlib
-import json
 import os
-import platform
 import shutil
 import sys
-import tempfile
 import time
-import traceback
-import uuid
-from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from lexsumo.batch.spec import BatchSpec, RunTask, load_spec
+from lexsumo.batch import backends
+from lexsumo.batch.spec import BatchSpec, BatchTask, load_spec
+from lexsumo.batch.worker import TMP_PREFIX, batch_versions, load_runner, read_status
+from lexsumo.run.records import read_run_json, write_json_atomic
 
-__all__ = ["BatchResult", "run_batch", "execute_run", "read_status", "plan_batch", "RUNS"]
+__all__ = ["BatchResult", "run_batch", "plan_batch", "RUNS"]
 
 RUNS = "runs"
-TMP_PREFIX = ".tmp-"
-RESULT_FILES = ("steps.parquet", "run.json", "fcd.xml")
 
 
 @dataclass
@@ -73,146 +69,8 @@ class BatchResult:
         return "\n".join(lines)
 
 
-def _versions() -> dict[str, str]:
-    from lexsumo import __version__
-
-    return {"lexsumo": __version__, "python": platform.python_version()}
-
-
-def _write_json_atomic(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}")
-    with open(tmp, "w", encoding="utf-8") as fh:
-        json.dump(data, fh, indent=2, default=str)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-
-
-def read_status(run_dir: Path) -> str | None:
-    """The ``status`` of a complete run directory, ``None`` if it is not complete."""
-    try:
-        data = json.loads((Path(run_dir) / "run.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return None
-    status = data.get("status") if isinstance(data, dict) else None
-    return status if isinstance(status, str) and status else None
-
-
-def load_runner(dotted: str) -> Callable[..., Any]:
-    """Import ``"module:function"``."""
-    module, _, name = dotted.partition(":")
-    try:
-        fn = getattr(importlib.import_module(module), name)
-    except (ImportError, AttributeError) as exc:
-        raise ValueError(f"runner {dotted!r}: cannot import ({exc})") from None
-    return fn
-
-
-def _read_json(path: Path) -> dict[str, Any]:
-    """The JSON object in ``path``, or {} if the file is missing or unreadable."""
-    if not path.is_file():
-        return {}
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except ValueError:
-        return {}
-    return data if isinstance(data, dict) else {}
-
-
-def _finish_run_json(tmp: Path, task: RunTask, result: Any, error: BaseException | None,
-                     tb: str, wall_s: float) -> dict[str, Any]:
-    """Complete ``tmp/run.json`` (the runner's, or a new one) with the batch's metadata."""
-    path = tmp / "run.json"
-    data = _read_json(path)
-    if not data and isinstance(result, dict):
-        data = dict(result)
-    data.setdefault("scenario", task.scenario)
-    data.setdefault("scenario_file", task.scenario_file)
-    data.setdefault("method", task.method)
-    data.setdefault("seed", task.seed)
-    data.setdefault("rules", [])
-    data.setdefault("versions", _versions())
-    data.setdefault("summary", {})
-    if error is not None:
-        data.update(status="failed", end_reason="error",
-                    error=f"{type(error).__name__}: {error}"[:2000], traceback=tb[-4000:])
-    else:
-        data.setdefault("status", "ok")
-        data.setdefault("error", None)
-    data["batch"] = {
-        "run_id": task.run_id,
-        "scenario": task.scenario,
-        "params": task.params,
-        "variant": task.variant,
-        "overrides": task.overrides,
-        "runner": task.runner,
-        "wall_s": round(wall_s, 3),
-        "host": platform.node(),
-        "pid": os.getpid(),
-        "python": sys.executable,
-    }
-    _write_json_atomic(path, data)
-    return data
-
-
-def execute_run(task: RunTask, runs_dir: str | None) -> dict[str, Any]:
-    """Run one task (in a worker). Never raises for a failing run.
-
-    With ``runs_dir`` the run is written to ``runs_dir/.tmp-<id>-*`` and renamed to
-    ``runs_dir/<id>``; with ``None`` (Ray, where the driver may be on another machine)
-    it runs in a local temporary directory and the result files are returned as bytes
-    under ``"files"`` for the driver to commit with :func:`commit_files`.
-    """
-    if runs_dir is None:
-        tmp = Path(tempfile.mkdtemp(prefix=f"lexsumo-{task.run_id}-"))
-    else:
-        tmp = Path(runs_dir) / f"{TMP_PREFIX}{task.run_id}-{os.getpid()}-{uuid.uuid4().hex[:6]}"
-        tmp.mkdir(parents=True)
-    t0 = time.perf_counter()
-    result, error, tb = None, None, ""
-    try:
-        fn = load_runner(task.runner)
-        result = fn(task.scenario_file, method=task.method, seed=task.seed, out_dir=tmp,
-                    overrides=dict(task.overrides), quiet=True, progress=False)
-    except Exception as exc:  # recorded, the batch goes on
-        error, tb = exc, traceback.format_exc()
-    data = _finish_run_json(tmp, task, result, error, tb, time.perf_counter() - t0)
-    outcome = {"run_id": task.run_id, "status": data["status"], "error": data.get("error"),
-               "wall_s": data["batch"]["wall_s"]}
-    if runs_dir is None:
-        outcome["files"] = {p.name: p.read_bytes() for p in tmp.iterdir() if p.is_file()}
-        shutil.rmtree(tmp, ignore_errors=True)
-    else:
-        _commit_dir(tmp, Path(runs_dir) / task.run_id, outcome)
-    return outcome
-
-
-def _commit_dir(tmp: Path, final: Path, outcome: dict[str, Any]) -> None:
-    try:
-        os.rename(tmp, final)  # atomic; fails if `final` exists and is not empty
-    except OSError:  # another process finished the same run first: keep that one
-        shutil.rmtree(tmp, ignore_errors=True)
-        outcome["status"] = read_status(final) or outcome["status"]
-        outcome["duplicate"] = True
-
-
-def commit_files(runs_dir: Path, outcome: dict[str, Any]) -> dict[str, Any]:
-    """Write an outcome's ``files`` (from a remote worker) atomically as ``runs_dir/<id>``."""
-    files = outcome.pop("files")
-    tmp = runs_dir / f"{TMP_PREFIX}{outcome['run_id']}-{os.getpid()}-{uuid.uuid4().hex[:6]}"
-    tmp.mkdir(parents=True)
-    names = sorted(files, key=lambda n: n == "run.json")  # run.json last
-    for name in names:
-        with open(tmp / name, "wb") as fh:
-            fh.write(files[name])
-            fh.flush()
-            os.fsync(fh.fileno())
-    _commit_dir(tmp, runs_dir / outcome["run_id"], outcome)
-    return outcome
-
-
 def plan_batch(spec: BatchSpec, out_dir: Path, resume: bool, retry_failed: bool = False
-               ) -> tuple[list[RunTask], list[RunTask]]:
+               ) -> tuple[list[BatchTask], list[BatchTask]]:
     """Prepare ``out_dir`` and split the spec's runs into (to run, already complete).
 
     Raises ValueError if ``out_dir`` already holds runs and ``resume`` is false.
@@ -243,7 +101,7 @@ def plan_batch(spec: BatchSpec, out_dir: Path, resume: bool, retry_failed: bool 
 
 def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any]) -> None:
     path = out_dir / "batch.json"
-    old = _read_json(path)
+    old = read_run_json(path)
     runs_dir = out_dir / RUNS
     runs = []
     for t in spec.runs:
@@ -265,12 +123,12 @@ def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any]) -> Non
         "runner": spec.runs[0].runner if spec.runs else spec.runner,
         "created": old.get("created", datetime.now(UTC).isoformat(timespec="seconds")),
         "updated": datetime.now(UTC).isoformat(timespec="seconds"),
-        "versions": _versions(),
+        "versions": batch_versions(),
         **info,
         "counts": counts,
         "runs": runs,
     }
-    _write_json_atomic(path, data)
+    write_json_atomic(path, data)
 
 
 def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int | None = None,
@@ -290,7 +148,6 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
         isolate: a fresh worker process per run (local ``max_tasks_per_child=1``, Ray
             ``max_calls=1``); libsumo cannot safely run two simulations in one process.
     """
-    from lexsumo.batch import backends
     if not isinstance(spec, BatchSpec):
         spec = load_spec(spec)
     if backend not in ("local", "ray"):

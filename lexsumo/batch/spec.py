@@ -7,13 +7,16 @@ A spec (``lexsumo batch SPEC.toml``)::
     methods = ["time-scale", "sumo"]
     seeds = [0, 1, 2]
     duration = 3.0                       # optional: overrides scenario.duration for every run
-    runner = "lexsumo.run.loop:run"      # optional: the run function, "module:function"
+    runner = "lexsumo.run.api:run_scenario"  # optional: the run function, "module:function"
 
     [overrides]                          # optional: dotted scenario keys applied to every run
     "planner.starts" = 4
 
     [grid]                               # optional: dotted keys -> lists (cartesian product)
     "planner.starts" = [4, 8]
+
+Every run's scenario is loaded and its overrides, grid values and planner settings
+(for every method) validated here, before any run starts.
 
 Scenario paths are relative to the spec file. ``planner.starts = 4`` (a nested TOML
 table) and ``"planner.starts" = 4`` (a quoted dotted key) mean the same.
@@ -35,18 +38,24 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["METHODS", "DEFAULT_RUNNER", "RunTask", "BatchSpec", "load_spec", "parse_spec"]
+from lexsumo.core.solvers import METHODS as _PLANNER_METHODS
+from lexsumo.schema import SUMO_METHOD
 
-#: the run methods ``lexsumo.run.loop.run`` accepts (planner solvers + SUMO's own driver)
-METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws", "sumo")
-DEFAULT_RUNNER = "lexsumo.run.loop:run"
+__all__ = ["METHODS", "DEFAULT_RUNNER", "BatchTask", "BatchSpec", "load_spec", "parse_spec"]
+
+#: the run methods ``lexsumo.run.api.run_scenario`` accepts (planner solvers + SUMO's own driver)
+METHODS = (*_PLANNER_METHODS, SUMO_METHOD)
+DEFAULT_RUNNER = "lexsumo.run.api:run_scenario"
 VALID_KEYS = ("name", "scenarios", "methods", "seeds", "duration", "runner", "overrides", "grid")
 _SAFE = re.compile(r"[^A-Za-z0-9_.-]+")
 
 
 @dataclass(frozen=True)
-class RunTask:
-    """One run of a batch: everything a worker needs, picklable plain data.
+class BatchTask:
+    """One run of a batch (a task for a worker): everything it needs, picklable plain data.
+
+    Not a ``lexsumo.run.spec.RunSpec`` (the validated input of one closed loop, built in
+    the worker from the task's scenario file, method, seed and overrides).
 
     ``params`` are the run's grid values (dotted key -> value); ``overrides`` are all
     the overrides passed to the run function (spec ``overrides`` + ``duration`` + grid).
@@ -74,7 +83,7 @@ class BatchSpec:
     path: Path
     name: str
     runner: str
-    runs: tuple[RunTask, ...]
+    runs: tuple[BatchTask, ...]
     raw: dict[str, Any]
 
     @property
@@ -214,29 +223,35 @@ def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>") -> BatchSpec:
             raise ValueError(f"{where}: key 'grid.{k}' must be a non-empty list, got {values!r}")
     combos = [dict(zip(grid, c, strict=True)) for c in itertools.product(*grid.values())]
 
-    runs: list[RunTask] = []
+    runs: list[BatchTask] = []
     for sc_name, sc_path in scenarios:
         for params in combos:
             run_ov = {**overrides, **params}
-            _check_overrides(sc_path, run_ov, where)
+            _check_overrides(sc_path, run_ov, methods, where)
             for method in methods:
                 for seed in seeds:
                     rid = f"{sc_name}__{method}__s{seed}"
                     if grid:
                         rid += f"__g{grid_hash(params)}"
                     runs.append(
-                        RunTask(rid, sc_name, str(sc_path), method, seed, params, run_ov, runner)
+                        BatchTask(rid, sc_name, str(sc_path), method, seed, params, run_ov, runner)
                     )
     return BatchSpec(where, name, runner, tuple(runs), raw)
 
 
-def _check_overrides(scenario_file: Path, overrides: dict[str, Any], where: Path) -> None:
-    """Load the scenario and apply the overrides now, so bad keys fail before any run."""
+def _check_overrides(scenario_file: Path, overrides: dict[str, Any], methods: list[str],
+                     where: Path) -> None:
+    """Load the scenario with the overrides and build each method's run spec now, so a
+    bad key or value fails at load, before any run."""
     try:
-        from lexsumo.run.scenario import apply_overrides, load_scenario
+        from lexsumo.run.overrides import apply_overrides
+        from lexsumo.run.scenario import load_scenario
+        from lexsumo.run.spec import spec_from_scenario
     except ImportError:  # scenario loader not installed: the run function validates
         return
     try:
-        apply_overrides(load_scenario(scenario_file), overrides)
+        scn = apply_overrides(load_scenario(scenario_file), overrides)
+        for method in methods:
+            spec_from_scenario(scn, method, None)
     except ValueError as exc:
         raise ValueError(f"{where}: {exc}") from None

@@ -35,11 +35,12 @@ CASES = [
 def measure(scenario: str, method: str, replan_every: int, duration: float,
             out: Path) -> dict:
     """One warm-up and one measured run; the bench row."""
-    from lexsumo.run import loop as simulate
+    from lexsumo.run.api import run_scenario
+
     path = ROOT / "scenarios" / f"{scenario}.toml"
-    simulate.run(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
+    run_scenario(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
                  overrides={"scenario.duration": duration})
-    res = simulate.run(path, method=method, out_dir=out / "run", replan_every=replan_every,
+    res = run_scenario(path, method=method, out_dir=out / "run", replan_every=replan_every,
                        overrides={"scenario.duration": duration})
     s = res["summary"]
     t = s["timing_ms"]

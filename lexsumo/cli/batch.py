@@ -42,16 +42,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="run several simulations per worker process (faster start-up; "
                         "only if the run function is safe to call repeatedly)")
     p.add_argument("--runner", metavar="MODULE:FUNC", default=None,
-                   help="run function replacing the spec's (default lexsumo.run.loop:run)")
+                   help="run function replacing the spec's (default lexsumo.run.api:run_scenario)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run)
+    p.set_defaults(func=batch_command)
 
 
 def _sigterm(signum: int, frame: Any) -> None:
     raise KeyboardInterrupt
 
 
-def run(args: argparse.Namespace) -> int:
+def batch_command(args: argparse.Namespace) -> int:
     """Run the batch; see the module docstring for the exit status."""
     from lexsumo.batch.runner import run_batch
     from lexsumo.batch.spec import load_spec

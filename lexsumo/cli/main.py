@@ -11,7 +11,7 @@ import argparse
 import importlib
 import sys
 
-# subcommand -> module exposing add_parser(subparsers) and run(args) -> int
+# subcommand -> module exposing add_parser(subparsers); each sets ``func(args) -> int``
 COMMANDS = {
     "run": "lexsumo.cli.run",
     "batch": "lexsumo.cli.batch",
@@ -21,11 +21,8 @@ COMMANDS = {
 }
 
 
-class UserError(Exception):
-    """Bad input from the user: printed as one line, exit code 2."""
-
-
 def build_parser() -> argparse.ArgumentParser:
+    """The ``lexsumo`` parser with every subcommand registered."""
     parser = argparse.ArgumentParser(prog="lexsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for modname in COMMANDS.values():
@@ -34,11 +31,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; bad input (ValueError) is one line on stderr, exit 2."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
-    except (UserError, ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError) as exc:
         print(f"lexsumo {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -17,10 +17,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="method to compare against (default sumo, skipped if absent; "
                         "'none' for no comparison)")
     p.add_argument("--title", default=None, help="report title")
-    p.set_defaults(func=run)
+    p.set_defaults(func=report_command)
 
 
-def run(args: argparse.Namespace) -> int:
+def report_command(args: argparse.Namespace) -> int:
     """Build the report and print the written files."""
     from lexsumo.report.html import build_report
 

@@ -16,9 +16,11 @@ import math
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register ``lexsumo run``."""
     p = sub.add_parser("run", help="run one scenario (TOML) or an existing .sumocfg in SUMO",
                        description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", help="scenario TOML file")
@@ -39,10 +41,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="override a scenario key, e.g. planner.starts=4 (repeatable)")
     p.add_argument("--gui", action="store_true", help="run sumo-gui (through traci)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run_command)
 
 
-def _parse_set(items: list[str]) -> dict:
+def _parse_set(items: list[str]) -> dict[str, Any]:
     out = {}
     for it in items:
         if "=" not in it:
@@ -55,42 +57,57 @@ def _parse_set(items: list[str]) -> dict:
     return out
 
 
-def run(args: argparse.Namespace) -> int:
-    from lexsumo.run import loop as simulate
+def _check_args(args: argparse.Namespace) -> None:
     if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
         raise ValueError(f"--duration must be a positive number of seconds, got {args.duration:g}")
     if args.replan_every is not None and args.replan_every < 1:
         raise ValueError(f"--replan-every must be >= 1, got {args.replan_every}")
-    progress = not args.quiet and not os.environ.get("CI") and sys.stderr.isatty()
     if args.sumocfg:
         if args.scenario:
             raise ValueError("give either SCENARIO.toml or -c FILE.sumocfg, not both")
         if not args.ego:
             raise ValueError("-c needs --ego ID or --ego auto")
-        out = Path(args.out or Path("runs") / Path(args.sumocfg).stem)
-        res = simulate.run_sumocfg(
-            args.sumocfg, ego=args.ego, begin=args.begin,
-            duration=60.0 if args.duration is None else args.duration,
-            method=args.method, seed=args.seed, out_dir=out,
-            radius=60.0 if args.radius is None else args.radius, quiet=args.quiet,
-            progress=progress, gui=args.gui, replan_every=args.replan_every)
     else:
         if not args.scenario:
             raise ValueError("give a scenario TOML file or -c FILE.sumocfg --ego ID|auto")
         if args.ego:
             raise ValueError("--ego only applies with -c FILE.sumocfg")
-        overrides = _parse_set(args.set)
-        if args.duration is not None:
-            overrides["scenario.duration"] = args.duration
-        if args.radius is not None:
-            overrides["perception.radius"] = args.radius
-        from lexsumo.run.scenario import load_scenario
 
-        scn = load_scenario(args.scenario)
-        out = Path(args.out or Path("runs") / scn.name)
-        res = simulate.run(scn, method=args.method, seed=args.seed, out_dir=out,
-                           overrides=overrides or None, quiet=args.quiet, progress=progress,
-                           gui=args.gui, replan_every=args.replan_every)
+
+def _run(args: argparse.Namespace, progress: bool) -> tuple[dict[str, Any], Path]:
+    """The run (run.json content) and its output directory; all input checked first."""
+    from lexsumo.run.api import run_scenario, run_sumocfg
+
+    if args.sumocfg:
+        out = Path(args.out or Path("runs") / Path(args.sumocfg).stem)
+        return run_sumocfg(
+            args.sumocfg, ego=args.ego, begin=args.begin,
+            duration=60.0 if args.duration is None else args.duration,
+            method=args.method, seed=args.seed, out_dir=out,
+            radius=60.0 if args.radius is None else args.radius, quiet=args.quiet,
+            progress=progress, gui=args.gui, replan_every=args.replan_every), out
+    from lexsumo.run.overrides import apply_overrides
+    from lexsumo.run.scenario import load_scenario
+
+    overrides = _parse_set(args.set)
+    if args.duration is not None:
+        overrides["scenario.duration"] = args.duration
+    if args.radius is not None:
+        overrides["perception.radius"] = args.radius
+    scn = load_scenario(args.scenario)
+    if overrides:
+        scn = apply_overrides(scn, overrides)
+    out = Path(args.out or Path("runs") / scn.name)
+    return run_scenario(scn, method=args.method, seed=args.seed, out_dir=out,
+                        quiet=args.quiet, progress=progress, gui=args.gui,
+                        replan_every=args.replan_every), out
+
+
+def run_command(args: argparse.Namespace) -> int:
+    """``lexsumo run``: exit 0 (ok), 1 (the run failed; recorded) or 2 (bad input)."""
+    _check_args(args)
+    progress = not args.quiet and not os.environ.get("CI") and sys.stderr.isatty()
+    res, out = _run(args, progress)
     if not args.quiet:
         s = res["summary"]
         rf = s.get("realtime_factor") or 0.0

@@ -55,7 +55,19 @@ from jax import lax
 from lexsumo.core.rulebook import RANK_TOL
 from lexsumo.core.scalarise import dws_reward
 
-__all__ = ["DescentConfig", "descend"]
+__all__ = ["DEFAULTS", "DescentConfig", "descend"]
+
+#: the core's default options per method: the one home of the lam0 / rho / max_iter
+#: defaults (``lexsumo.core.solvers`` merges them under the caller's options;
+#: ``DescentConfig``'s own are time-scale's)
+DEFAULTS: dict[str, dict[str, Any]] = {
+    "time-scale": {"lam0": 1.0, "rho": 1.5, "max_iter": 100, "max_ls": 4,
+                   "schedule": "geometric"},
+    "central-path": {"lam0": 1.0, "rho": 4.0, "max_iter": 2000, "inner_max": 50},
+    "weighted-sum": {"max_iter": 300},
+    "dws": {"max_iter": 300},
+}
+_TS = DEFAULTS["time-scale"]
 
 
 @dataclass(frozen=True)
@@ -65,13 +77,13 @@ class DescentConfig:
     objective: str = "candidate"  # "candidate" | "weighted-sum" | "dws"
     schedule: str = "geometric"  # "geometric" | "adaptive" | "central-path" | "none"
     n_levels: int = 1
-    lam0: float = 1.0
-    rho: float = 1.5
+    lam0: float = _TS["lam0"]
+    rho: float = _TS["rho"]
     lam_max: float = 1e8
     k: int = 1  # steps per λ update (geometric)
     k_max: int = 10  # adaptive: at most this many steps per λ
     inner_max: int = 50  # central-path: at most this many steps per λ
-    max_iter: int = 200
+    max_iter: int = _TS["max_iter"]
     min_iter: int = 1
     gtol: float = 1e-6
     xtol: float = 1e-9

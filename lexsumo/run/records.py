@@ -1,23 +1,25 @@
-"""Run records: steps.parquet columns and writing, run.json (atomic) and its summary."""
+"""Run records: steps.parquet (columns from ``lexsumo.schema``), run.json and its summary.
+
+``write_run_json`` is the one writer of run.json (a ``lexsumo.schema.RunRecord``,
+atomic: tmp + fsync + rename), used by the closed loop and by batch workers.
+"""
 
 from __future__ import annotations
 
 import json
 import os
 import platform
+import uuid
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-BASE_COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "rank", "plan_ms",
-                "n_agents", "collision")
-EXTRA_COLUMNS = ("fallback", "sumo_collision", "route_s", "lat")
-BOOL_COLUMNS = {"collision", "fallback", "sumo_collision"}
-INT_COLUMNS = {"rank", "n_agents"}
+from lexsumo.schema import BOOL_COLUMNS, INT_COLUMNS, RunRecord, step_columns
 
 
-def _versions(session: Any) -> dict[str, str]:
+def versions(session: Any = None) -> dict[str, str]:
+    """Versions of lexsumo, SUMO (from a started ``session``), JAX, NumPy and Python."""
     import jax
 
     import lexsumo
@@ -27,13 +29,13 @@ def _versions(session: Any) -> dict[str, str]:
             "python": platform.python_version()}
 
 
-def _write_parquet(path: Path, rows: list[dict], rule_names: tuple[str, ...]) -> None:
+def write_steps(path: Path, rows: list[dict[str, Any]], rule_names: tuple[str, ...]) -> None:
+    """Write steps.parquet (atomically) from flat rows (``StepRecord.row()``)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    cols = list(BASE_COLUMNS) + list(rule_names) + list(EXTRA_COLUMNS)
     data: dict[str, Any] = {}
-    for c in cols:
+    for c in step_columns(rule_names):
         vals = [r.get(c) for r in rows]
         if c in BOOL_COLUMNS:
             data[c] = pa.array([bool(v) for v in vals], type=pa.bool_())
@@ -47,29 +49,50 @@ def _write_parquet(path: Path, rows: list[dict], rule_names: tuple[str, ...]) ->
     os.replace(tmp, path)
 
 
-def _write_json_atomic(path: Path, obj: dict) -> None:
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(obj, indent=2, default=_json_default) + "\n")
-    os.replace(tmp, path)
-
-
 def _json_default(o: Any) -> Any:
     if isinstance(o, np.generic):
         return o.item()
-    if isinstance(o, Path):
-        return str(o)
     return str(o)
+
+
+def write_run_json(path: Path, record: RunRecord) -> dict[str, Any]:
+    """Write ``record`` as ``path`` (run.json) atomically; returns the written dict."""
+    data = record.to_json()
+    write_json_atomic(path, data)
+    return data
+
+
+def write_json_atomic(path: Path, data: dict[str, Any]) -> None:
+    """Write ``data`` as JSON to ``path``: tmp file, fsync, rename."""
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}")
+    with open(tmp, "w", encoding="utf-8") as fh:
+        json.dump(data, fh, indent=2, default=_json_default)
+        fh.write("\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def read_run_json(path: Path) -> dict[str, Any]:
+    """The JSON object in ``path``, or {} if the file is missing or unreadable."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) else {}
 
 
 def _median(xs: list[float]) -> float:
     return float(np.median(xs)) if xs else 0.0
 
 
-def _summary(rows: list[dict], rule_names: tuple[str, ...], dt: float, wall_s: float,
-             timings: dict[str, list[float]], takeover: float | None) -> dict[str, Any]:
+def summarise(rows: list[dict[str, Any]], rule_names: tuple[str, ...], dt: float,
+              wall_s: float, timings: dict[str, list[float]],
+              takeover: float | None) -> dict[str, Any]:
+    """run.json's ``summary``: steps, distance, collisions, violation maxima, timings."""
     n = len(rows)
     sim_s = n * dt
-    out: dict[str, Any] = {
+    return {
         "steps": n,
         "takeover_time": takeover,
         "end_time": rows[-1]["time"] + dt if rows else None,
@@ -89,4 +112,3 @@ def _summary(rows: list[dict], rule_names: tuple[str, ...], dt: float, wall_s: f
         "max_rank": int(max((r["rank"] for r in rows), default=0)),
         "timing_ms": {k: _median(v) for k, v in timings.items()},
     }
-    return out

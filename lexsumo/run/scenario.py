@@ -23,7 +23,8 @@ Schema (defaults in brackets)::
                 from the lane centre at takeover (+ left; one lane width = oncoming
                 lane), takeover ["insertion"] or a time in s, vtype ["passenger"]
                 (SUMO vClass), length [4.5] m, width [1.8] m
-    [planner]   kept as a raw table: ``PlannerConfig.from_dict`` validates its keys
+    [planner]   a ``lexsumo.driving.planner.PlannerConfig`` (keys and defaults there),
+                validated here: ``planner.<key>`` errors like every other table
     [perception] radius [60.0] m: agents and lanes within this radius of the ego
     [[jaywalker]] id (required, unique), start / target = {lane, pos, lat} (lane id,
                 m along the lane, m lateral, + left), speed [1.3] m/s, exactly one of
@@ -47,7 +48,7 @@ import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lexsumo.run.checks import Checker as _Checker
 from lexsumo.run.checks import resolve_file as _resolve
@@ -57,45 +58,18 @@ from lexsumo.run.net_index import NetIndex as _NetIndex
 from lexsumo.run.net_index import allows as _allows
 from lexsumo.run.net_index import net_index as _net_index
 
+if TYPE_CHECKING:
+    from lexsumo.driving.planner import PlannerConfig
+
 AFTER_CHOICES = ("freeze", "continue")
 
 _TABLES = ("scenario", "ego", "planner", "perception", "jaywalker", "expected")
-_SCENARIO_KEYS = (
-    "name",
-    "description",
-    "network",
-    "routes",
-    "additional",
-    "step_length",
-    "begin",
-    "duration",
-    "sumo_args",
-    "seed",
-)
-_EGO_KEYS = (
-    "id",
-    "insert",
-    "route",
-    "depart",
-    "depart_pos",
-    "depart_lane",
-    "depart_speed",
-    "start_lat",
-    "takeover",
-    "vtype",
-    "length",
-    "width",
-)
+_SCENARIO_KEYS = ("name", "description", "network", "routes", "additional", "step_length",
+                  "begin", "duration", "sumo_args", "seed")
+_EGO_KEYS = ("id", "insert", "route", "depart", "depart_pos", "depart_lane", "depart_speed",
+             "start_lat", "takeover", "vtype", "length", "width")
 _PERCEPTION_KEYS = ("radius",)
-_JAYWALKER_KEYS = (
-    "id",
-    "start",
-    "target",
-    "speed",
-    "trigger_time",
-    "trigger_distance",
-    "after",
-)
+_JAYWALKER_KEYS = ("id", "start", "target", "speed", "trigger_time", "trigger_distance", "after")
 _POINT_KEYS = ("lane", "pos", "lat")
 
 
@@ -154,7 +128,8 @@ class PerceptionSpec:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A validated scenario. Paths are absolute; ``raw`` is the parsed TOML."""
+    """A validated scenario. Paths are absolute; ``raw`` is the parsed TOML (overrides
+    are applied to it and re-validated: ``lexsumo.run.overrides.apply_overrides``)."""
 
     name: str
     path: Path
@@ -168,7 +143,7 @@ class Scenario:
     seed: int
     sumo_args: list[str]
     ego: EgoSpec
-    planner: dict[str, Any]
+    planner: PlannerConfig
     perception: PerceptionSpec
     jaywalkers: list[JaywalkerSpec]
     expected: dict[str, Any]
@@ -195,53 +170,47 @@ def _lane_point(file: Path, prefix: str, value: Any, net: _NetIndex) -> LanePoin
     return LanePoint(lane=lane, pos=pos, lat=c.number("lat", 0.0))
 
 
-def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
-    """Validate a parsed scenario table; ``path`` is the TOML file it came from.
-
-    Relative paths inside ``data`` are resolved against ``path``'s folder. Raises
-    ``ValueError`` (one line: file, dotted key, what was expected) on bad input.
-    """
-    file = Path(path)
-    base = file.resolve().parent
-    raw = copy.deepcopy(data)
-    top = _Checker(file, "", raw, _TABLES)
-
-    s = _Checker(file, "scenario", top.required("scenario"), _SCENARIO_KEYS)
-    network = _resolve(
-        base, file, "scenario.network", s.string("network"), (".net.xml", ".net.xml.gz")
-    )
+def _net(file: Path, s: _Checker, network: Path) -> _NetIndex:
     try:
-        net = _net_index(str(network), network.stat().st_mtime)
+        return _net_index(str(network), network.stat().st_mtime)
     except (ET.ParseError, OSError, ValueError, EOFError) as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ValueError(
             f"{file}: key 'scenario.network' names a broken SUMO network "
             f"{s.table['network']!r}: {msg}"
         ) from None
-    routes = [
-        _resolve(base, file, f"scenario.routes[{i}]", v, (".xml", ".xml.gz"))
-        for i, v in enumerate(s.strings("routes"))
-    ]
-    additional = [
-        _resolve(base, file, f"scenario.additional[{i}]", v, (".xml", ".xml.gz"))
-        for i, v in enumerate(s.strings("additional"))
-    ]
+
+
+def _scenario_table(file: Path, top: _Checker) -> tuple[dict[str, Any], _NetIndex]:
+    """``[scenario]``: the keyword arguments of Scenario it sets, and the network index."""
+    base = file.resolve().parent
+    s = _Checker(file, "scenario", top.required("scenario"), _SCENARIO_KEYS)
+    network = _resolve(
+        base, file, "scenario.network", s.string("network"), (".net.xml", ".net.xml.gz")
+    )
+    net = _net(file, s, network)
+    files = {
+        key: [
+            _resolve(base, file, f"scenario.{key}[{i}]", v, (".xml", ".xml.gz"))
+            for i, v in enumerate(s.strings(key))
+        ]
+        for key in ("routes", "additional")
+    }
     begin = s.number("begin", 0.0, minimum=0.0)
     step_length = s.number("step_length", 0.1, positive=True)
     duration = s.number("duration", positive=True)
     if duration < step_length:
         raise s.error("duration", f"must be at least one step ({step_length:g} s)", duration)
+    out = dict(
+        name=s.string("name", file.stem),
+        description=s.string("description", " ", nonempty=False).strip(),
+        network=network, step_length=step_length, begin=begin, duration=duration,
+        seed=s.integer("seed", 0), sumo_args=s.strings("sumo_args"), **files,
+    )
+    return out, net
 
-    e = _Checker(file, "ego", top.required("ego"), _EGO_KEYS)
-    insert = e.boolean("insert", True)
-    route = e.strings("route")
-    if insert and not route:
-        raise ValueError(f"{file}: key 'ego.route' must list at least one edge (ego.insert = true)")
-    if not insert and route:
-        raise ValueError(
-            f"{file}: key 'ego.route' is only allowed with ego.insert = true (the demand's "
-            "vehicle keeps its own route)"
-        )
+
+def _check_route(file: Path, route: list[str], net: _NetIndex) -> None:
     for i, edge in enumerate(route):
         if edge not in net.edges:
             raise ValueError(
@@ -252,6 +221,52 @@ def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
                 f"{file}: key 'ego.route' edge {edge!r} does not follow {route[i - 1]!r} "
                 "(no connection in the network)"
             )
+
+
+def _check_depart(e: _Checker, route: list[str], lane: int, pos: float, vtype: str,
+                  net: _NetIndex) -> None:
+    lanes = net.edges[route[0]]
+    if lane >= len(lanes):
+        raise e.error("depart_lane", f"must be < {len(lanes)} (lanes of edge {route[0]!r})", lane)
+    lane_entry = net.lanes[lanes[lane]]
+    if not _allows(lane_entry, vtype):
+        raise e.error(
+            "depart_lane",
+            f"must index a lane that allows {vtype!r}; lane {lanes[lane]!r} does not"
+            " (index 0 is the sidewalk on networks with sidewalks)",
+            lane,
+        )
+    if pos > lane_entry[0]:
+        raise e.error(
+            "depart_pos", f"must be <= the length of edge {route[0]!r} ({lane_entry[0]:.2f})", pos
+        )
+
+
+def _takeover(e: _Checker, insert: bool, depart: float) -> float | None:
+    raw = e.table.get("takeover", "insertion")
+    if isinstance(raw, str):
+        if raw != "insertion":
+            raise e.error("takeover", 'must be "insertion" or a time in s', raw)
+        return None
+    takeover = e.number("takeover", minimum=0.0)
+    if insert and takeover < depart:
+        raise e.error("takeover", f"must be >= ego.depart ({depart:g})", takeover)
+    return takeover
+
+
+def _ego_table(file: Path, top: _Checker, begin: float, net: _NetIndex) -> EgoSpec:
+    """``[ego]``: checked against the network (route, depart lane and position)."""
+    e = _Checker(file, "ego", top.required("ego"), _EGO_KEYS)
+    insert = e.boolean("insert", True)
+    route = e.strings("route")
+    if insert and not route:
+        raise ValueError(f"{file}: key 'ego.route' must list at least one edge (ego.insert = true)")
+    if not insert and route:
+        raise ValueError(
+            f"{file}: key 'ego.route' is only allowed with ego.insert = true (the demand's "
+            "vehicle keeps its own route)"
+        )
+    _check_route(file, route, net)
     depart = e.number("depart", begin, minimum=0.0)
     if depart < begin:
         raise e.error("depart", f"must be >= scenario.begin ({begin:g})", depart)
@@ -259,65 +274,42 @@ def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
     depart_lane = e.integer("depart_lane", 0)
     depart_pos = e.number("depart_pos", 0.0, minimum=0.0)
     if insert:
-        lanes = net.edges[route[0]]
-        if depart_lane >= len(lanes):
-            raise e.error(
-                "depart_lane", f"must be < {len(lanes)} (lanes of edge {route[0]!r})", depart_lane
-            )
-        lane_entry = net.lanes[lanes[depart_lane]]
-        if not _allows(lane_entry, vtype):
-            raise e.error(
-                "depart_lane",
-                f"must index a lane that allows {vtype!r}; lane {lanes[depart_lane]!r} does not"
-                " (index 0 is the sidewalk on networks with sidewalks)",
-                depart_lane,
-            )
-        if depart_pos > lane_entry[0]:
-            raise e.error(
-                "depart_pos",
-                f"must be <= the length of edge {route[0]!r} ({lane_entry[0]:.2f})",
-                depart_pos,
-            )
-    takeover_raw = e.table.get("takeover", "insertion")
-    takeover: float | None = None
-    if isinstance(takeover_raw, str):
-        if takeover_raw != "insertion":
-            raise e.error("takeover", 'must be "insertion" or a time in s', takeover_raw)
-    else:
-        takeover = e.number("takeover", minimum=0.0)
-        if insert and takeover < depart:
-            raise e.error("takeover", f"must be >= ego.depart ({depart:g})", takeover)
-    ego = EgoSpec(
-        id=e.string("id", "ego"),
-        insert=insert,
-        route=route,
-        depart=depart,
-        depart_pos=depart_pos,
-        depart_lane=depart_lane,
+        _check_depart(e, route, depart_lane, depart_pos, vtype, net)
+    return EgoSpec(
+        id=e.string("id", "ego"), insert=insert, route=route, depart=depart,
+        depart_pos=depart_pos, depart_lane=depart_lane,
         depart_speed=e.number("depart_speed", 0.0, minimum=0.0),
-        start_lat=e.number("start_lat", 0.0),
-        takeover=takeover,
-        vtype=vtype,
-        length=e.number("length", 4.5, positive=True),
+        start_lat=e.number("start_lat", 0.0), takeover=_takeover(e, insert, depart),
+        vtype=vtype, length=e.number("length", 4.5, positive=True),
         width=e.number("width", 1.8, positive=True),
     )
 
-    planner = raw.get("planner", {})
-    if not isinstance(planner, dict):
-        raise top.error("planner", "must be a table", planner)
 
-    p = _Checker(file, "perception", raw.get("perception", {}), _PERCEPTION_KEYS)
-    perception = PerceptionSpec(radius=p.number("radius", 60.0, positive=True))
+def _planner_table(file: Path, top: _Checker) -> PlannerConfig:
+    """``[planner]``: a validated ``PlannerConfig`` (errors name ``planner.<key>``)."""
+    from lexsumo.driving.planner import PlannerConfig
 
-    jw_raw = raw.get("jaywalker", [])
+    table = top.table.get("planner", {})
+    if not isinstance(table, dict):
+        raise top.error("planner", "must be a table", table)
+    try:
+        return PlannerConfig.from_dict(copy.deepcopy(table))
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{file}: {exc}") from None
+
+
+def _jaywalker_tables(file: Path, top: _Checker, ego_id: str,
+                      net: _NetIndex) -> list[JaywalkerSpec]:
+    """``[[jaywalker]]``: unique ids, one trigger each, lane points on the network."""
+    jw_raw = top.table.get("jaywalker", [])
     if not isinstance(jw_raw, list):
         raise top.error("jaywalker", "must be an array of tables ([[jaywalker]])", jw_raw)
-    jaywalkers: list[JaywalkerSpec] = []
+    out: list[JaywalkerSpec] = []
     seen: set[str] = set()
     for i, item in enumerate(jw_raw):
         j = _Checker(file, f"jaywalker[{i}]", item, _JAYWALKER_KEYS)
         jid = j.string("id")
-        if jid in seen or jid == ego.id:
+        if jid in seen or jid == ego_id:
             raise j.error("id", "must be unique among the jaywalkers and the ego", jid)
         seen.add(jid)
         has_t, has_d = j.has("trigger_time"), j.has("trigger_distance")
@@ -329,41 +321,38 @@ def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
         after = j.table.get("after", "freeze")
         if after not in AFTER_CHOICES:
             raise j.error("after", 'must be "freeze" or "continue"', after)
-        jaywalkers.append(
-            JaywalkerSpec(
-                id=jid,
-                start=_lane_point(file, f"jaywalker[{i}].start", j.required("start"), net),
-                target=_lane_point(file, f"jaywalker[{i}].target", j.required("target"), net),
-                speed=j.number("speed", 1.3, positive=True),
-                trigger_time=j.number("trigger_time", minimum=0.0) if has_t else None,
-                trigger_distance=j.number("trigger_distance", positive=True) if has_d else None,
-                after=after,
-            )
-        )
+        out.append(JaywalkerSpec(
+            id=jid,
+            start=_lane_point(file, f"jaywalker[{i}].start", j.required("start"), net),
+            target=_lane_point(file, f"jaywalker[{i}].target", j.required("target"), net),
+            speed=j.number("speed", 1.3, positive=True),
+            trigger_time=j.number("trigger_time", minimum=0.0) if has_t else None,
+            trigger_distance=j.number("trigger_distance", positive=True) if has_d else None,
+            after=after,
+        ))
+    return out
 
+
+def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
+    """Validate a parsed scenario table; ``path`` is the TOML file it came from.
+
+    Relative paths inside ``data`` are resolved against ``path``'s folder. Raises
+    ``ValueError`` (one line: file, dotted key, what was expected) on bad input.
+    """
+    file = Path(path)
+    raw = copy.deepcopy(data)
+    top = _Checker(file, "", raw, _TABLES)
+    fields, net = _scenario_table(file, top)
+    ego = _ego_table(file, top, fields["begin"], net)
+    planner = _planner_table(file, top)
+    p = _Checker(file, "perception", raw.get("perception", {}), _PERCEPTION_KEYS)
+    perception = PerceptionSpec(radius=p.number("radius", 60.0, positive=True))
+    jaywalkers = _jaywalker_tables(file, top, ego.id, net)
     expected = raw.get("expected", {})
     if not isinstance(expected, dict):
         raise top.error("expected", "must be a table", expected)
-
-    return Scenario(
-        name=s.string("name", file.stem),
-        path=file.resolve(),
-        description=s.string("description", " ", nonempty=False).strip(),
-        network=network,
-        routes=routes,
-        additional=additional,
-        step_length=step_length,
-        begin=begin,
-        duration=duration,
-        seed=s.integer("seed", 0),
-        sumo_args=s.strings("sumo_args"),
-        ego=ego,
-        planner=copy.deepcopy(planner),
-        perception=perception,
-        jaywalkers=jaywalkers,
-        expected=copy.deepcopy(expected),
-        raw=raw,
-    )
+    return Scenario(path=file.resolve(), ego=ego, planner=planner, perception=perception,
+                    jaywalkers=jaywalkers, expected=copy.deepcopy(expected), raw=raw, **fields)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -386,52 +375,6 @@ def load_scenario(path: str | Path) -> Scenario:
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{file}: malformed TOML: {str(exc).splitlines()[0]}") from None
     return scenario_from_dict(data, file)
-
-
-def _parse_key(key: str) -> list[str | int]:
-    parts: list[str | int] = []
-    for part in key.split("."):
-        if not part:
-            raise ValueError(f"override key {key!r}: empty component")
-        parts.append(int(part) if part.isdigit() else part)
-    return parts
-
-
-def apply_overrides(scenario: Scenario, overrides: dict[str, Any]) -> Scenario:
-    """A new Scenario with dotted keys replaced, validated like the file itself.
-
-    Keys are dotted paths into the TOML, e.g. ``{"planner.starts": 4,
-    "scenario.duration": 5, "jaywalker.0.speed": 2.0}`` (an integer component
-    indexes an array of tables). Intermediate tables are created where missing.
-    Relative paths are resolved against the scenario file's folder.
-    """
-    raw = copy.deepcopy(scenario.raw)
-    file = scenario.path
-    for key, value in overrides.items():
-        parts = _parse_key(key)
-        node: Any = raw
-        for depth, part in enumerate(parts[:-1]):
-            where = ".".join(str(p) for p in parts[: depth + 1])
-            if isinstance(part, int):
-                if not isinstance(node, list) or part >= len(node):
-                    raise ValueError(f"{file}: override key '{key}': no element '{where}'")
-                node = node[part]
-            else:
-                if not isinstance(node, dict):
-                    parent = ".".join(str(p) for p in parts[:depth])
-                    raise ValueError(f"{file}: override key '{key}': '{parent}' is not a table")
-                node = node.setdefault(part, {})
-        last = parts[-1]
-        if isinstance(last, int):
-            if not isinstance(node, list) or last >= len(node):
-                raise ValueError(f"{file}: override key '{key}': no element '{key}'")
-            node[last] = copy.deepcopy(value)
-        elif isinstance(node, dict):
-            node[last] = copy.deepcopy(value)
-        else:
-            parent = ".".join(str(p) for p in parts[:-1])
-            raise ValueError(f"{file}: override key '{key}': '{parent}' is not a table")
-    return scenario_from_dict(raw, file)
 
 
 def replace(scenario: Scenario, **changes: Any) -> Scenario:

@@ -1,28 +1,37 @@
-"""RunSpec: everything one closed-loop run needs, from a scenario TOML or a .sumocfg.
+"""RunSpec: everything one closed-loop run needs, from a scenario or a .sumocfg.
 
-``spec_from_scenario`` and ``spec_from_sumocfg`` build it; ``_pick_auto`` and
-``_require_present`` choose and check the ego during the run (``--ego auto`` / an id).
-No SUMO import here: the helpers take the running ``sumo`` module as an argument.
+``spec_from_scenario`` and ``spec_from_sumocfg`` build it (all input checked there);
+``pick_auto_ego`` and ``require_present`` choose and check the ego during the run
+(``--ego auto`` / an id). No SUMO import here: the .sumocfg is read by
+``lexsumo.sumo.config`` (lazily) and the helpers take the running ``sumo`` module.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lexsumo.core.solvers import METHODS
+from lexsumo.schema import SUMO_METHOD
 
-SUMO_METHOD = "sumo"
+if TYPE_CHECKING:
+    from lexsumo.driving.planner import PlannerConfig
+    from lexsumo.run.scenario import Scenario
+
 AUTO_SEARCH_S = 3600.0  # s after --begin within which `--ego auto` must find a car
 
 
 @dataclass
 class RunSpec:
-    """Everything one run needs, from a scenario TOML or a .sumocfg."""
+    """Everything one run needs (validated): a scenario's or a .sumocfg's.
+
+    ``planner`` is the planner configuration of the run (method and seed applied; the
+    scenario's method when ``method`` is ``"sumo"``: its rules score SUMO's driving);
+    ``planner_table`` is what run.json records under ``"planner"``.
+    """
 
     name: str
     scenario_file: str
@@ -33,7 +42,8 @@ class RunSpec:
     duration: float  # s simulated, after begin (scenario) or after takeover (sumocfg)
     seed: int
     method: str
-    planner: dict[str, Any]
+    planner: PlannerConfig
+    planner_table: dict[str, Any]
     radius: float
     ego_id: str
     insert: dict[str, Any] | None = None  # lexsumo inserts the ego (route, depart, ...)
@@ -48,26 +58,33 @@ class RunSpec:
     sumocfg: Path | None = None  # rewritten without <gui_only> for headless sumo
 
 
-def _planner_dict(planner: dict[str, Any], method: str | None, seed: int,
-                  length: float | None = None, width: float | None = None) -> dict[str, Any]:
-    d = dict(planner)
-    if method and method != SUMO_METHOD and method not in METHODS:
+def check_method(method: str) -> str:
+    """``method`` if it is a planner method or ``"sumo"``, else a one-line ValueError."""
+    if method != SUMO_METHOD and method not in METHODS:
         raise ValueError(f"method: unknown {method!r}; valid: {', '.join(METHODS)}, "
                          f"{SUMO_METHOD}")
-    if method and method != SUMO_METHOD:
-        d["method"] = method
-    d.setdefault("seed", seed)
-    if seed is not None:
-        d["seed"] = seed
-    if length is not None and "vehicle" not in d:
-        d["vehicle"] = {"length": float(length), "width": float(width)}
-    return d
+    return method
 
 
-def spec_from_scenario(scn: Any, method: str | None, seed: int | None) -> RunSpec:
-    """A RunSpec from a loaded ``lexsumo.run.scenario.Scenario``."""
+def _run_planner(config: PlannerConfig, table: dict[str, Any], method: str, seed: int,
+                 vehicle: dict[str, float] | None = None
+                 ) -> tuple[PlannerConfig, dict[str, Any]]:
+    """The run's config (method, seed and the ego's size applied) and its run.json record."""
+    d = dict(table)
+    changes: dict[str, Any] = {"seed": seed}
+    if method != SUMO_METHOD:
+        d["method"] = changes["method"] = method
+    d["seed"] = seed
+    if vehicle is not None and "vehicle" not in d:
+        d["vehicle"] = vehicle
+        changes["vehicle"] = vehicle
+    return config.replace(**changes), d
+
+
+def spec_from_scenario(scn: Scenario, method: str | None, seed: int | None) -> RunSpec:
+    """A RunSpec from a loaded Scenario; a method its ``[planner]`` cannot take fails here."""
     seed = int(scn.seed if seed is None else seed)
-    method = method or scn.planner.get("method", "time-scale")
+    method = check_method(method or scn.planner.method)
     e = scn.ego
     insert = None
     if e.insert:
@@ -81,45 +98,23 @@ def spec_from_scenario(scn: Any, method: str | None, seed: int | None) -> RunSpe
         args += ["-a", ",".join(str(p) for p in scn.additional)]
     args += ["--begin", f"{scn.begin:g}", "--step-length", f"{scn.step_length:g}"]
     args += list(scn.sumo_args)
+    try:
+        config, table = _run_planner(scn.planner, scn.raw.get("planner", {}), method, seed,
+                                     {"length": float(e.length), "width": float(e.width)})
+    except ValueError as exc:
+        raise ValueError(f"{scn.path}: {exc} (method {method!r})") from None
     return RunSpec(
         name=scn.name, scenario_file=str(scn.path), network=Path(scn.network), sumo_args=args,
         step_length=float(scn.step_length), begin=float(scn.begin),
-        duration=float(scn.duration), seed=seed, method=method,
-        planner=_planner_dict(scn.planner, method, seed, e.length, e.width),
-        radius=float(scn.perception.radius), ego_id=e.id, insert=insert,
+        duration=float(scn.duration), seed=seed, method=method, planner=config,
+        planner_table=table, radius=float(scn.perception.radius), ego_id=e.id, insert=insert,
         takeover=e.takeover, start_lat=float(e.start_lat),
         init_speed=float(e.depart_speed) if e.insert else None,
         jaywalkers=list(scn.jaywalkers),
     )
 
 
-def _sumocfg_values(cfg: Path) -> dict[str, str]:
-    try:
-        root = ET.parse(cfg).getroot()
-    except (ET.ParseError, OSError) as exc:
-        raise ValueError(f"{cfg}: cannot read SUMO configuration: {exc}") from exc
-    out = {}
-    for el in root.iter():
-        if "value" in el.attrib:
-            out[el.tag] = el.attrib["value"]
-    return out
-
-
-def _time_value(v: str) -> float:
-    if ":" in v:
-        parts = [float(p) for p in v.split(":")]
-        while len(parts) < 3:
-            parts.insert(0, 0.0)
-        return parts[-3] * 3600 + parts[-2] * 60 + parts[-1]
-    return float(v)
-
-
-def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 0.0,
-                      duration: float = 60.0, method: str | None = None, seed: int | None = None,
-                      planner: dict[str, Any] | None = None, radius: float = 60.0,
-                      sumo_args: list[str] | None = None) -> RunSpec:
-    """A RunSpec for an existing SUMO configuration and ego id (or ``"auto"``)."""
-    cfg = Path(cfg)
+def _check_sumocfg_args(cfg: Path, ego: str, begin: float, duration: float) -> None:
     if not cfg.is_file():
         raise ValueError(f"SUMO configuration not found: {cfg}")
     if not (isinstance(duration, int | float) and math.isfinite(duration) and duration > 0):
@@ -128,35 +123,50 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
         raise ValueError(f"--begin must be a time >= 0 s, got {begin}")
     if not ego:
         raise ValueError("--ego: give a vehicle id or 'auto'")
-    vals = _sumocfg_values(cfg)
-    net = vals.get("net-file")
-    if not net:
+
+
+def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 0.0,
+                      duration: float = 60.0, method: str | None = None, seed: int | None = None,
+                      planner: PlannerConfig | dict[str, Any] | None = None,
+                      radius: float = 60.0, sumo_args: list[str] | None = None) -> RunSpec:
+    """A RunSpec for an existing SUMO configuration and ego id (or ``"auto"``)."""
+    from lexsumo.driving.planner import PlannerConfig
+    from lexsumo.sumo.config import read_sumocfg
+    from lexsumo.sumo.network import load_network
+
+    cfg = Path(cfg)
+    _check_sumocfg_args(cfg, ego, begin, duration)
+    conf = read_sumocfg(cfg)
+    if conf.net_file is None:
         raise ValueError(f"{cfg}: no net-file in the configuration")
-    net_path = (cfg.parent / net.split(",")[0]).resolve()
-    if not net_path.is_file():
-        raise ValueError(f"{cfg}: network file not found: {net_path}")
-    step = float(vals.get("step-length", 1.0))
-    cfg_begin = _time_value(vals.get("begin", "0"))
+    if not conf.net_file.is_file():
+        raise ValueError(f"{cfg}: network file not found: {conf.net_file}")
+    load_network(conf.net_file)  # a broken network fails here, before SUMO starts
+    if isinstance(planner, PlannerConfig):
+        config, table = planner, {}
+    else:
+        table = dict(planner or {})
+        config = PlannerConfig.from_dict(table)
     seed_v = 0 if seed is None else int(seed)
-    method = method or (planner or {}).get("method", "time-scale")
-    args = []
-    if seed is not None:
-        args += ["--seed", str(seed_v)]
+    method = check_method(method or config.method)
+    config, table = _run_planner(config, table, method, seed_v)
+    args = ["--seed", str(seed_v)] if seed is not None else []
     args += list(sumo_args or [])
+    start = max(float(begin), conf.begin)
     return RunSpec(
-        name=cfg.stem, scenario_file=str(cfg.resolve()), network=net_path, sumo_args=args,
-        step_length=step, begin=max(float(begin), cfg_begin), duration=float(duration),
-        seed=seed_v, method=method, planner=_planner_dict(planner or {}, method, seed_v),
+        name=cfg.stem, scenario_file=str(cfg.resolve()), network=conf.net_file, sumo_args=args,
+        step_length=conf.step_length, begin=start, duration=float(duration),
+        seed=seed_v, method=method, planner=config, planner_table=table,
         radius=float(radius), ego_id="" if ego == "auto" else ego,
         auto_ego=ego == "auto", strict_present=ego != "auto",
-        takeover=None if ego == "auto" else max(float(begin), cfg_begin),
+        takeover=None if ego == "auto" else start,
         extend_route=True, duration_from_takeover=True, sumocfg=cfg.resolve(),
     )
 
 AUTO_CLEARANCE = 15.0  # m: `--ego auto` skips cars departing next to another vehicle
 
 
-def _pick_auto(sumo: Any) -> str:
+def pick_auto_ego(sumo: Any) -> str:
     """A passenger car (vClass passenger, length <= 6 m) among the vehicles just departed,
     with no other vehicle within AUTO_CLEARANCE m on its edge (a car inserted beside
     another would start the run inside a near-collision)."""
@@ -176,7 +186,8 @@ def _pick_auto(sumo: Any) -> str:
     return ""
 
 
-def _require_present(sumo: Any, ego_id: str, t: float) -> None:
+def require_present(sumo: Any, ego_id: str, t: float) -> None:
+    """Raise a one-line ValueError unless ``ego_id`` is on the road at ``t``."""
     if ego_id in sumo.vehicle.getIDList():
         return
     try:

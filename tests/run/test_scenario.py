@@ -9,12 +9,13 @@ from pathlib import Path
 import pytest
 import sumolib
 
+from lexsumo.driving.planner import PlannerConfig
+from lexsumo.run.overrides import apply_overrides
 from lexsumo.run.scenario import (
     EgoSpec,
     JaywalkerSpec,
     LanePoint,
     Scenario,
-    apply_overrides,
     load_scenario,
 )
 
@@ -197,7 +198,7 @@ def test_good_minimal_scenario_and_defaults(tmp_path):
             trigger_time=1.0,
         )
     ]
-    assert sc.planner == {"method": "time-scale", "starts": 2}
+    assert sc.planner == PlannerConfig(method="time-scale", starts=2)
     assert sc.perception.radius == 60.0 and sc.seed == 0 and sc.begin == 0.0
     assert sc.ego.takeover is None and sc.routes == [] and sc.sumo_args == []
     assert sc.end == pytest.approx(5.0) and sc.expected == {}
@@ -344,11 +345,11 @@ def test_apply_overrides(tmp_path):
             "ego.start_lat": 3.2,
         },
     )
-    assert new.planner == {"method": "time-scale", "starts": 4, "vehicle": {"a_min": -6.0}}
+    assert new.planner.starts == 4 and new.planner.vehicle.a_min == -6.0
     assert new.duration == 7.0 and new.jaywalkers[0].speed == 2.0 and new.ego.start_lat == 3.2
     assert new.raw["scenario"]["duration"] == 7
     # the original is untouched
-    assert sc.planner["starts"] == 2 and sc.duration == 5.0 and "vehicle" not in sc.raw["planner"]
+    assert sc.planner.starts == 2 and sc.duration == 5.0 and "vehicle" not in sc.raw["planner"]
     with pytest.raises(ValueError, match=r"'scenario.duration' must be a positive number, got -3"):
         apply_overrides(sc, {"scenario.duration": -3})
     with pytest.raises(ValueError, match=r"unknown key 'ego.colour'"):
@@ -360,7 +361,7 @@ def test_apply_overrides(tmp_path):
 
 
 def test_scenario_module_does_not_import_sumo():
-    text = (ROOT / "lexsumo" / "scenario.py").read_text()
+    text = (ROOT / "lexsumo" / "run" / "scenario.py").read_text()
     imports = [ln.split()[1] for ln in text.splitlines() if ln.startswith(("import ", "from "))]
     assert imports and not {m.split(".")[0] for m in imports} & {
         "libsumo",
@@ -371,11 +372,9 @@ def test_scenario_module_does_not_import_sumo():
 
 
 def test_shipped_planner_tables_are_valid_planner_configs():
-    from lexsumo.driving.planner import PlannerConfig
-
     for path in SCENARIOS:
-        cfg = PlannerConfig.from_dict(load_scenario(path).planner)
-        assert cfg.method == "time-scale", path.name
+        cfg = load_scenario(path).planner
+        assert isinstance(cfg, PlannerConfig) and cfg.method == "time-scale", path.name
 
 
 def test_replace_is_a_shallow_programmatic_copy(tmp_path):
