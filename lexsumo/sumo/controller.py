@@ -47,10 +47,11 @@ from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import EgoState, Scene, world_to_local
 from lexsumo.schema import SUMO_METHOD, StepRecord, StepTiming
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender
-from lexsumo.sumo.network import NetworkGeometry, RoutePath, load_network
+from lexsumo.sumo.network import NetworkGeometry, load_network
 from lexsumo.sumo.observer import Observer, Sample
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perceived, Perception, footprints_overlap
+from lexsumo.sumo.route import RoutePath
 from lexsumo.sumo.signals import stop_lines
 
 __all__ = ["EgoController", "EgoFault", "make_planner"]

@@ -18,7 +18,8 @@ import numpy as np
 
 from lexsumo.driving.scene import EgoState
 from lexsumo.sumo.convert import ego_from_sumo, sumo_from_ego
-from lexsumo.sumo.network import NetworkGeometry, RoutePath
+from lexsumo.sumo.network import NetworkGeometry
+from lexsumo.sumo.route import RoutePath
 
 KEEP_ROUTE = 3  # moveToXY: bit0 stay on the route (never replace it), bit1 exact pose / off-road
 OFF_ROUTE_LAT = 30.0  # m from the route centreline: the ego has left its route (a fault)

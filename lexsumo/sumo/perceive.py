@@ -38,7 +38,8 @@ from lexsumo.driving.scene import (
     world_to_local,
 )
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
-from lexsumo.sumo.network import NetworkGeometry, RoutePath, crop_polyline, project
+from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project
+from lexsumo.sumo.route import RoutePath
 
 PERSON_MASS = 75.0  # kg
 PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person

@@ -8,7 +8,7 @@ import math
 from typing import Any
 
 from lexsumo.driving.scene import EgoState
-from lexsumo.sumo.network import RoutePath
+from lexsumo.sumo.route import RoutePath
 
 COMFORT_DECEL = 3.0  # m/s², a yellow light is a stop line only if stopping needs less
 STOP_WALL_LENGTH = 1.0  # m, the virtual obstacle standing for a red light's stop line

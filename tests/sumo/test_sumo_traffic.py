@@ -89,7 +89,8 @@ def test_grid_ego_slows_before_a_left_turn(tmp_path: Path) -> None:
     left turn (A0B0 -> B0B1) before the planner's 1.5 s horizon reaches it, keeps below
     the comfortable-deceleration envelope sqrt(v_turn² + 2 b d) on the approach and enters
     the turn below sqrt(a_lat R)."""
-    from lexsumo.sumo.network import A_LAT_MAX, B_COMFORT, RoutePath, load_network
+    from lexsumo.sumo.network import A_LAT_MAX, load_network
+    from lexsumo.sumo.route import B_COMFORT, RoutePath
 
     net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
     route = RoutePath(net, ["A0B0", "B0B1"], lane_k=0)
