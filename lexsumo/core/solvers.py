@@ -19,9 +19,9 @@ for every coordinate with a finite box (z = x otherwise), a diagonal preconditio
 that makes steepest descent independent of the variables' units (e.g. m/s² vs rad);
 ``step0``, ``step_max`` and ``xtol`` are then in units of the box width.
 
-Options (defaults; see ``OPTIONS`` per method): lam0 = 1, rho (time-scale 1.5,
-central-path 4), lam_max = 1e8, k = 1, k_max = 10, inner_max = 50, max_iter
-(time-scale 100, central-path 2000, weighted-sum/dws 300), gtol = 1e-6, xtol = 1e-9,
+Options (valid: ``OPTIONS``; defaults: ``lexsumo.core.descent.DEFAULTS``): lam0 = 1,
+rho (time-scale 1.5, central-path 4), lam_max = 1e8, k = 1, k_max = 10, inner_max = 50,
+max_iter (time-scale 100, central-path 2000, weighted-sum/dws 300), gtol = 1e-6, xtol = 1e-9,
 step0 = 1, step_max = 1e3, step_rule = "bb", grow = 2, beta = 0.5, c1 = 1e-4, max_ls
 (4 for time-scale, else 30), weights (weighted-sum), a = 2, c = 50, margin = 0.1
 (dws), tol = RANK_TOL (multi-start selection), start_scale = 1, history = False.
@@ -49,7 +49,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lexsumo.core.descent import DescentConfig, descend
+from lexsumo.core.descent import DEFAULTS, DescentConfig, descend
 from lexsumo.core.polish import POLISH_OPTIONS, polish_best
 from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
 
@@ -66,12 +66,6 @@ OPTIONS = {
     "weighted-sum": _GRAD + ("weights",),
     "dws": _GRAD + ("a", "c", "margin"),
     "preemptive": ("tol_abs", "tol_rel", "maxiter", "start_scale", "tol", "history"),
-}
-DEFAULTS = {
-    "time-scale": {"rho": 1.5, "max_iter": 100, "max_ls": 4, "schedule": "geometric"},
-    "central-path": {"rho": 4.0, "max_iter": 2000, "inner_max": 50},
-    "weighted-sum": {"max_iter": 300},
-    "dws": {"max_iter": 300},
 }
 # lex-polish: the time-scale schedule (its defaults), then a lexicographic polish
 OPTIONS["lex-polish"] = OPTIONS["time-scale"] + POLISH_OPTIONS
