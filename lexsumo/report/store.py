@@ -4,11 +4,13 @@ Each run directory holds ``steps.parquet`` (one row per simulation step) and
 ``run.json`` (metadata, written last); see docs/REPORTS.md for the full schema.
 
 * :func:`load_runs` -> one row per run: ``run_id, scenario, method, seed, variant,
-  status, error, end_reason, n_steps, rules, path`` + one column per grid parameter
-  (named by its dotted key, e.g. ``planner.starts``).
+  status, error, end_reason, n_steps, rules, path, network`` (the .net.xml or ""),
+  ``compile_s`` and the ``tripinfo`` columns of :data:`TRIPINFO` (NaN when run.json lacks
+  them) + one column per grid parameter (named by its dotted key, e.g. ``planner.starts``).
 * :func:`load_steps` -> the steps of every run concatenated, with the run metadata
   columns ``run_id, scenario, method, seed, variant`` (+ grid parameters) and ``step``
   (0-based index within the run) in front of the ``steps.parquet`` columns.
+  Bool columns are bool; ``planned`` is ``plan_ms > 0`` for runs written before it.
 
 Only pandas/pyarrow are used; the same files read with duckdb as
 ``SELECT * FROM read_parquet('DIR/runs/*/steps.parquet', filename=true)``.
@@ -24,7 +26,8 @@ import pandas as pd
 
 from lexsumo.schema import BOOL_COLUMNS, DEFAULT_RULES, META_COLUMNS, STEP_COLUMNS
 
-__all__ = ["STEP_COLUMNS", "DEFAULT_RULES", "find_run_dirs", "read_meta", "load_runs",
+__all__ = ["STEP_COLUMNS", "DEFAULT_RULES", "TRIPINFO", "find_run_dirs", "network_of",
+           "read_meta", "load_runs",
            "load_steps", "rule_names"]
 
 def find_run_dirs(path: str | Path) -> list[Path]:
