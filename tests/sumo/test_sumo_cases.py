@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from lexsumo.run import loop as simulate
+from lexsumo.run import api as simulate
 
 pytestmark = pytest.mark.sumo
 
@@ -28,9 +28,9 @@ def _run(tmp_path_factory, scenario: str, method: str | None, duration: float):
     key = (scenario, method or "")
     if key not in _RUNS:
         out = tmp_path_factory.mktemp(f"{scenario}_{method}")
-        res = simulate.run(ROOT / "scenarios" / f"{scenario}.toml", method=method,
-                           out_dir=out, replan_every=5,
-                           overrides={"scenario.duration": duration})
+        res = simulate.run_scenario(ROOT / "scenarios" / f"{scenario}.toml", method=method,
+                                    out_dir=out, replan_every=5,
+                                    overrides={"scenario.duration": duration})
         _RUNS[key] = (res, pd.read_parquet(out / "steps.parquet"))
     return _RUNS[key]
 
@@ -61,10 +61,10 @@ def test_feasible_offline_geometry_reproduces_offline(tmp_path: Path) -> None:
     """lexsumo/offline.py's feasible case in SUMO: a pedestrian frozen 15 m ahead of the
     ego's centre, 0.5 m right of the lane centre, ego at 18 km/h: stop in lane."""
     jw = {"lane": "E0_1", "pos": 2.75 + 15.0, "lat": -0.5}
-    res = simulate.run(ROOT / "scenarios" / "jaywalker_feasible.toml", out_dir=tmp_path,
-                       replan_every=5, overrides={"scenario.duration": 5.0,
-                                                  "jaywalker.0.start": jw,
-                                                  "jaywalker.0.target": jw})
+    res = simulate.run_scenario(ROOT / "scenarios" / "jaywalker_feasible.toml", out_dir=tmp_path,
+                                replan_every=5, overrides={"scenario.duration": 5.0,
+                                                           "jaywalker.0.start": jw,
+                                                           "jaywalker.0.target": jw})
     df = pd.read_parquet(tmp_path / "steps.parquet")
     assert res["status"] == "ok" and not df["collision"].any()
     assert df["speed"].iloc[-1] < 0.1 and df["x"].iloc[-1] + 2.25 < jw["pos"] - 0.25
@@ -97,8 +97,8 @@ def test_post_overtake_dws_matches_offline(tmp_path_factory) -> None:
 def test_case_run_is_deterministic(tmp_path_factory, tmp_path: Path) -> None:
     """Same scenario, method, seed -> identical steps.parquet (timings aside)."""
     _, df = _run(tmp_path_factory, "post_overtake", "time-scale", 3.0)
-    simulate.run(ROOT / "scenarios" / "post_overtake.toml", method="time-scale",
-                 out_dir=tmp_path, replan_every=5, overrides={"scenario.duration": 3.0})
+    simulate.run_scenario(ROOT / "scenarios" / "post_overtake.toml", method="time-scale",
+                          out_dir=tmp_path, replan_every=5, overrides={"scenario.duration": 3.0})
     again = pd.read_parquet(tmp_path / "steps.parquet")
     pd.testing.assert_frame_equal(df.drop(columns="plan_ms"), again.drop(columns="plan_ms"))
     assert np.isfinite(df["plan_ms"]).all()

@@ -18,7 +18,7 @@ from conftest import RULES, StubPlanner
 
 from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import Scene, make_scene
-from lexsumo.run import loop as simulate
+from lexsumo.run import api as simulate
 from lexsumo.run.scenario import load_scenario, replace
 from lexsumo.schema import StepRecord
 from lexsumo.sumo.controller import EgoController
@@ -180,10 +180,11 @@ def _short(path: Path, **ov) -> object:
 
 
 def test_run_outputs_and_determinism(tmp_path: Path) -> None:
-    res1 = simulate.run(INFEASIBLE, out_dir=tmp_path / "a", planner=StubPlanner(speed=10.0),
-                        overrides={"scenario.duration": 3.0})
-    simulate.run(INFEASIBLE, out_dir=tmp_path / "b", planner=StubPlanner(speed=10.0),
-                        overrides={"scenario.duration": 3.0})
+    res1 = simulate.run_scenario(INFEASIBLE, out_dir=tmp_path / "a",
+                                 planner=StubPlanner(speed=10.0),
+                                 overrides={"scenario.duration": 3.0})
+    simulate.run_scenario(INFEASIBLE, out_dir=tmp_path / "b", planner=StubPlanner(speed=10.0),
+                          overrides={"scenario.duration": 3.0})
     for d in ("a", "b"):
         assert (tmp_path / d / "fcd.xml").stat().st_size > 0
         assert json.loads((tmp_path / d / "run.json").read_text())["status"] == "ok"
@@ -204,7 +205,7 @@ def test_arrival_at_route_end(tmp_path: Path) -> None:
     scn = load_scenario(INFEASIBLE)
     ego = dataclasses.replace(scn.ego, route=["E3"], depart_pos=150.0)
     scn = replace(scn, ego=ego, jaywalkers=[])
-    res = simulate.run(scn, out_dir=tmp_path, planner=StubPlanner(speed=13.89))
+    res = simulate.run_scenario(scn, out_dir=tmp_path, planner=StubPlanner(speed=13.89))
     assert res["end_reason"] == "arrived" and res["status"] == "ok"
     df = pd.read_parquet(tmp_path / "steps.parquet")
     length = load_network(STRAIGHT).lanes[load_network(STRAIGHT).lane_index["E3_1"]].length
@@ -217,7 +218,7 @@ def test_sumo_error_mid_run_keeps_rows(tmp_path: Path) -> None:
         if t >= 1.0:
             sumo.close()  # libsumo gone: the next SUMO call fails
 
-    res = simulate.run(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(), hook=kill)
+    res = simulate.run_scenario(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(), hook=kill)
     assert res["end_reason"] == "sumo_error" and res["status"] == "failed" and res["error"]
     saved = json.loads((tmp_path / "run.json").read_text())
     assert saved["end_reason"] == "sumo_error"
@@ -230,7 +231,7 @@ def test_ego_removed_is_a_fault(tmp_path: Path) -> None:
         if abs(t - 1.5) < 1e-6:
             sumo.vehicle.remove("ego")
 
-    res = simulate.run(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(), hook=remove)
+    res = simulate.run_scenario(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(), hook=remove)
     assert res["end_reason"] == "ego_removed" and res["status"] == "failed"
     assert len(pd.read_parquet(tmp_path / "steps.parquet")) == 14
 
@@ -242,8 +243,8 @@ def test_jaywalker_is_scripted_and_perceived(tmp_path: Path) -> None:
         if "jaywalker" in sumo.person.getIDList():
             seen.append((t, sumo.person.getPosition("jaywalker")))
 
-    res = simulate.run(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(speed=13.89),
-                       hook=watch, overrides={"scenario.duration": 6.0})
+    res = simulate.run_scenario(INFEASIBLE, out_dir=tmp_path, planner=StubPlanner(speed=13.89),
+                                hook=watch, overrides={"scenario.duration": 6.0})
     assert res["status"] == "ok"
     df = pd.read_parquet(tmp_path / "steps.parquet")
     jw = load_scenario(INFEASIBLE).jaywalkers[0]
@@ -264,8 +265,8 @@ def test_jaywalker_is_scripted_and_perceived(tmp_path: Path) -> None:
 
 
 def test_sumo_method_observes_native_driver(tmp_path: Path) -> None:
-    res = simulate.run(POST, method="sumo", out_dir=tmp_path, planner=StubPlanner(),
-                       overrides={"scenario.duration": 4.0})
+    res = simulate.run_scenario(POST, method="sumo", out_dir=tmp_path, planner=StubPlanner(),
+                                overrides={"scenario.duration": 4.0})
     assert res["method"] == "sumo" and res["status"] == "ok"
     df = pd.read_parquet(tmp_path / "steps.parquet")
     assert len(df) >= 35 and df["x"].is_monotonic_increasing

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from lexsumo.run import loop as simulate
+from lexsumo.run import api as simulate
 
 pytestmark = pytest.mark.sumo
 
@@ -39,8 +39,8 @@ def test_arterial_drives_through_the_intersection_with_followers(tmp_path: Path)
 
     # The ego departs at 20 s: 85 s simulated = 65 s under lexsumo control, the default
     # rulebook (sidewalk walkers get avoid_collision's small off-road safety distance).
-    res = simulate.run(ROOT / "scenarios" / "arterial_traffic.toml", out_dir=tmp_path,
-                       hook=watch, overrides={"scenario.duration": 85.0})
+    res = simulate.run_scenario(ROOT / "scenarios" / "arterial_traffic.toml", out_dir=tmp_path,
+                                hook=watch, overrides={"scenario.duration": 85.0})
     df = pd.read_parquet(tmp_path / "steps.parquet")
     assert res["status"] == "ok", res["error"]
     assert res["end_reason"] in ("time_limit", "arrived")
@@ -99,8 +99,8 @@ def test_grid_ego_slows_before_a_left_turn(tmp_path: Path) -> None:
     radius = min(net.turn_radius("A0B0", "B0B1", v) for v in net._via[("A0B0", "B0B1")])
     assert 8.0 < radius < 12.0 and v_turn == pytest.approx(np.sqrt(A_LAT_MAX * radius))
     # the ego departs at 10 s (depart_pos 5 m) and enters the turn at about 21 s
-    res = simulate.run(ROOT / "scenarios" / "grid_traffic.toml", out_dir=tmp_path,
-                       overrides={"scenario.duration": 24.0})
+    res = simulate.run_scenario(ROOT / "scenarios" / "grid_traffic.toml", out_dir=tmp_path,
+                                overrides={"scenario.duration": 24.0})
     df = pd.read_parquet(tmp_path / "steps.parquet")
     assert res["status"] == "ok", res["error"]
     assert not df["collision"].any() and not df["sumo_collision"].any()
