@@ -1,11 +1,11 @@
-"""``lexsumo bench NAME [--json FILE]``: dispatch to ``lexsumo.bench.NAME.main``."""
+"""``lexsumo bench NAME [--json FILE] [--quick] [--scenes N]``: run ``lexsumo.bench.NAME.main``."""
 
 from __future__ import annotations
 
 import argparse
 import importlib
 
-BENCHES = ("solvers", "planner", "sim", "batch")
+BENCHES = ("solvers", "planner", "sim", "batch", "quality")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -13,6 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("name", choices=BENCHES)
     p.add_argument("--json", metavar="FILE", help="write the rows as a JSON list")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    p.add_argument("--scenes", type=int, metavar="N", help="quality: number of generated scenes")
     p.set_defaults(func=run)
 
 

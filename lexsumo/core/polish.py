@@ -13,12 +13,14 @@ level j it takes ``cfg.iters`` steps on ``L_j`` alone:
     at a bound whose gradient pushes out is fixed) and onto the null space of the
     gradients of the active higher levels i < j (those with ``L_i > 0``: at their
     minimum or just on a satisfied boundary), via ``pinv`` of the (normalised) rows,
-    plus a Gauss-Newton restoration that pulls satisfied active levels back to tol/4
-    (a curved boundary is left at second order along its tangent);
+    plus a Gauss-Newton restoration that pulls the active levels back to ``L_i0`` (tol/4
+    if satisfied): a curved boundary is left at second order along its tangent;
   * lexicographic backtracking: the trial ``clip(z + s d, lo, hi)`` is accepted only if
     ``L_j`` decreases by the Armijo amount and no higher level gets worse beyond its
     allowance: ``max(L_i, tol / 2)`` for a satisfied level (``L_i <= tol``: it stays
-    satisfied), ``L_i (1 + rel)`` otherwise; ``s ← beta s``, at most ``max_ls`` trials;
+    satisfied), ``max(L_i, L_i0 (1 + rel))`` otherwise, ``L_i0`` its value when the pass
+    over level j started (so the growth does not compound); ``s ← beta s``, at most
+    ``max_ls`` trials;
     the next trial length doubles the last accepted one, within ``[step0, step_max]``.
 
 Fixed budget (at most ``N · iters`` steps; a level stops after 3 failed steps in a row),
@@ -56,29 +58,36 @@ class PolishConfig:
     step_max: float = 0.5
     beta: float = 0.3
     c1: float = 1e-4
-    rel: float = 1e-9  # allowed relative growth of a violated higher level per step
+    rel: float = 1e-6  # allowed relative growth of a violated higher level per level pass
     tol: float = RANK_TOL
     rcond: float = 1e-6
+    gmin: float = 1e-7  # a level's gradient norm below this counts as zero
+    r_max: float = 0.01  # restoration steps longer than this are dropped
 
 
-def _direction(g: Any, jac: Any, lv: Any, z: Any, lo: Any, hi: Any, j: Any,
+def _direction(g: Any, jac: Any, lv: Any, lv0: Any, z: Any, lo: Any, hi: Any, j: Any,
                cfg: PolishConfig) -> Any:
     """Projected steepest-descent direction ``(n,)`` for level j (zero if none) and the
-    restoration step ``(n,)`` for the satisfied active higher levels."""
+    restoration step ``(n,)`` for the active higher levels (``lv0 (N,)``: their targets)."""
     free = ~(((z <= lo) & (g > 0)) | ((z >= hi) & (g < 0)))
-    act = (jnp.arange(cfg.n_levels) < j) & (lv > 0)
-    a = jnp.where(act[:, None] & free[None, :], jac, 0.0)  # (N, n)
+    a = jnp.where(free[None, :], jac, 0.0)  # (N, n)
     nrm = jnp.linalg.norm(a, axis=1, keepdims=True)
+    # active: higher levels > 0 whose gradient is not numerically zero (an interior
+    # minimum of a violated level is left to the acceptance test, not projected out)
+    act = (jnp.arange(cfg.n_levels) < j) & (lv > 0) & (nrm[:, 0] > cfg.gmin)
+    a = jnp.where(act[:, None], a, 0.0)
     a = a / jnp.where(nrm > 0, nrm, 1.0)
     gf = jnp.where(free, g, 0.0)
     p = gf - jnp.linalg.pinv(a, rtol=cfg.rcond) @ (a @ gf)
     pn = jnp.linalg.norm(p)
     d = jnp.where(pn > 0, -p / jnp.where(pn > 0, pn, 1.0), 0.0)
-    # restoration: a Gauss-Newton step bringing satisfied active levels back to tol / 4
-    sat = act & (lv <= cfg.tol)
-    e = jnp.where(sat, jnp.maximum(lv - 0.25 * cfg.tol, 0.0), 0.0)
-    a_raw = jnp.where(sat[:, None] & free[None, :], jac, 0.0)
-    return d, -jnp.linalg.pinv(a_raw, rtol=cfg.rcond) @ e
+    # restoration: a Gauss-Newton step bringing the active levels back to their value at
+    # the start of this level's pass (satisfied ones: to tol / 4)
+    target = jnp.where(lv0 <= cfg.tol, 0.25 * cfg.tol, lv0)
+    e = jnp.where(act, jnp.maximum(lv - target, 0.0), 0.0)
+    a_raw = jnp.where(act[:, None] & free[None, :], jac, 0.0)
+    r = -jnp.linalg.pinv(a_raw, rtol=cfg.rcond) @ e
+    return d, jnp.where(jnp.linalg.norm(r) <= cfg.r_max, r, 0.0)  # only small corrections
 
 
 def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
@@ -87,12 +96,13 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
     jac_fn = jax.jacfwd(level_fn)
     idx = jnp.arange(cfg.n_levels)
 
-    def step(j: Any, z: Any, s_prev: Any) -> tuple[Any, Any]:
+    def step(j: Any, z: Any, s_prev: Any, lv0: Any) -> tuple[Any, Any]:
         lv, jac = level_fn(z), jac_fn(z)
         g = jac[j]
-        d, r = _direction(g, jac, lv, z, lo, hi, j, cfg)
+        d, r = _direction(g, jac, lv, lv0, z, lo, hi, j, cfg)
         higher = idx < j
-        allow = jnp.where(lv <= cfg.tol, jnp.maximum(lv, 0.5 * cfg.tol), lv * (1.0 + cfg.rel))
+        allow = jnp.where(lv0 <= cfg.tol, jnp.maximum(lv, 0.5 * cfg.tol),
+                          jnp.maximum(lv, lv0 * (1.0 + cfg.rel)))
 
         def ok_at(s: Any) -> tuple[Any, Any]:
             zn = jnp.clip(z + s * d + r, lo, hi)
@@ -121,10 +131,11 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
             return (c[2] < cfg.iters) & (c[3] < 3)
 
         def it(c: tuple) -> tuple:
-            zn, s = step(j, c[0], c[1])
+            zn, s = step(j, c[0], c[1], lv0)
             moved = jnp.any(zn != c[0])
             return zn, s, c[2] + 1, jnp.where(moved, 0, c[3] + 1)
 
+        lv0 = level_fn(z)
         c0 = (z, jnp.asarray(cfg.step0 / 2.0), 0, 0)
         return lax.while_loop(go, it, c0)[0]
 
