@@ -14,10 +14,32 @@ Usage (the user's own loop; works with ``import traci as sumo_module`` too)::
 
 ``step()`` must be called once after every ``simulationStep()``. At time ``t`` it
 perceives the SUMO state (Scene in the ego's local frame), plans, integrates the
-first input over one SUMO step with lexsumo's bicycle model and commands the pose
+plan's inputs over one SUMO step with lexsumo's bicycle model and commands the pose
 for ``t + dt`` with ``vehicle.moveToXY`` (applied by SUMO during the next step),
 plus the speed so that followers react. The ego's continuous state is lexsumo's;
 SUMO's read-back (which SUMO recomputes from the jump and clips) is never used.
+
+Schedule (SUMO step ``dt``, planner step ``planner.dt``, independent):
+
+* ``dt <= planner.dt``: one plan every ``replan_every`` SUMO steps (default
+  ``round(planner.dt / dt)``), the stored plan's input for the elapsed time is held over
+  each SUMO step; a plan is made at once when the executed step would violate a rule
+  ranked above the plan's rank (event-triggered re-plan).
+* ``dt > planner.dt``: the SUMO step is split into ``n = ceil(dt / planner.dt)``
+  sub-steps of ``dt / n`` s; at each sub-step (every ``replan_every`` sub-steps, default
+  1) a plan is made on the step's Scene re-expressed in the ego's frame at that sub-step
+  with the agents advanced by their constant-velocity prediction
+  (:func:`lexsumo.sumo.convert.rebase_scene`) and its inputs are integrated in sequence;
+  one pose is written per SUMO step; the rules are scored on the motion sampled every
+  ``<= EVAL_DT`` s over the whole SUMO step.
+
+A step that is neither a multiple nor a divisor of ``planner.dt`` warns once.
+
+The ego's class and size come from its SUMO vType (read at takeover,
+:class:`lexsumo.sumo.egolink.VType`); a planner given as a config is built at takeover
+with the vType's ``VehicleParams`` unless the config sets ``vehicle``. Before the ego is
+controlled the planner plans once on the takeover Scene (discarded) so that JIT
+compilation is not in ``plan_ms``: ``compile_s`` s.
 
 ``method="sumo"`` observes instead: SUMO's driver drives and the same rules are
 evaluated on the motion reconstructed from successive SUMO poses.
@@ -26,7 +48,7 @@ Each step returns a :class:`lexsumo.schema.StepRecord` (``rec.row()`` is the
 steps.parquet row, ``rec.timing`` the time split, ``rec.planned`` whether a plan was
 made). Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed",
 "teleported", "off_route"}``; arrival at the route's end sets ``finished`` and
-``end_reason = "arrived"``.
+``end_reason = "arrived"``. In sumo-gui (traci) :mod:`lexsumo.sumo.gui` shows the plans.
 
 Modules: :mod:`~lexsumo.sumo.egolink` (takeover, commands, faults, route extension),
 :mod:`~lexsumo.sumo.perceive` (Scene), :mod:`~lexsumo.sumo.signals` (red lights),
@@ -44,11 +66,13 @@ import numpy as np
 
 from lexsumo.driving.dynamics import VehicleParams, step_np
 from lexsumo.driving.interface import PlannerLike
-from lexsumo.driving.scene import EgoState, Scene, world_to_local
+from lexsumo.driving.scene import EgoState, Scene
 from lexsumo.schema import SUMO_METHOD, StepRecord, StepTiming
-from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender
+from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
+from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
+from lexsumo.sumo.gui import GuiView
 from lexsumo.sumo.network import NetworkGeometry, load_network
-from lexsumo.sumo.observer import Observer, Sample
+from lexsumo.sumo.observer import Observer, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perceived, Perception, footprints_overlap
 from lexsumo.sumo.route import RoutePath
@@ -57,20 +81,7 @@ from lexsumo.sumo.signals import stop_lines
 __all__ = ["EgoController", "EgoFault", "make_planner"]
 
 ARRIVE_MARGIN = 1.0  # m beyond the front bumper reaching the route's end
-
-
-def make_planner(planner: Any) -> PlannerLike:
-    """A planner from a ``PlannerLike`` (returned as is), a ``PlannerConfig``, a
-    ``[planner]`` dict or None (defaults)."""
-    if isinstance(planner, PlannerLike):
-        return planner
-    from lexsumo.driving.planner import Planner, PlannerConfig
-
-    if planner is None:
-        planner = {}
-    if isinstance(planner, dict):
-        planner = PlannerConfig.from_dict(planner)
-    return Planner(planner)
+EVAL_DT = 0.1  # s, longest sample interval of the scored motion over a long SUMO step
 
 
 class EgoController:
@@ -79,7 +90,9 @@ class EgoController:
     Args:
         ego_id: SUMO vehicle id.
         planner: a ``lexsumo.driving.planner.Planner``, a ``PlannerConfig``, a ``[planner]`` dict
-            or None (defaults). With ``method="sumo"`` only its rules are used.
+            or None (defaults; a config is rebuilt at takeover with the ego's vType
+            ``VehicleParams`` unless it sets ``vehicle``). With ``method="sumo"`` only
+            its rules are used.
         sumo_module: the ``libsumo`` or ``traci`` module driving the simulation.
         network: the ``.net.xml`` (default: SUMO's ``net-file`` option).
         radius: m, perception radius for lanes and agents.
@@ -91,12 +104,11 @@ class EgoController:
         extend_route: append the straightest successor edge whenever less than
             ``EXTEND_AHEAD`` m of route remain (for demand vehicles with short routes).
         jaywalkers: ``JaywalkerSpec``s (scenario schema) scripted by this controller.
-        replan_every: plan every k SUMO steps, executing the stored plan in between;
-            None (default): one plan per planner step ``planner.config.dt`` (0.5 s: k = 5
-            at 0.1 s SUMO steps, the paper's receding horizon). A plan is made at once
-            when executing the stored one would violate a rule ranked above the plan's
-            rank (event-triggered re-plan).
+        replan_every: plan every k SUMO steps (SUMO step <= ``planner.dt``) or every k
+            sub-steps (longer SUMO steps); None: see the module doc's schedule.
+        vclass: SUMO vehicle class for the route's lanes; None: the ego's vType's.
         respect_signals: a red light ahead becomes a standing obstacle at its stop line.
+        gui_delay_ms: sumo-gui only: ``gui.setDelay`` ms between steps (None: keep).
     """
 
     def __init__(
@@ -114,8 +126,9 @@ class EgoController:
         extend_route: bool = False,
         jaywalkers: Any = (),
         replan_every: int | None = None,
-        vclass: str = "passenger",
+        vclass: str | None = None,
         respect_signals: bool = True,
+        gui_delay_ms: float | None = None,
     ) -> None:
         if sumo_module is None:
             import libsumo as sumo_module
@@ -123,7 +136,10 @@ class EgoController:
             raise ValueError(f"replan_every: expected an integer >= 1, got {replan_every}")
         self.sumo = sumo_module
         self.ego_id = ego_id
+        self._planner_spec = planner
         self.planner = make_planner(planner)
+        self._vtype_planner = (not isinstance(planner, PlannerLike)
+                               and not vehicle_explicit(planner))
         self.params = VehicleParams.from_dict(self.planner.config.vehicle)
         self.rule_names = tuple(self.planner.rule_names)
         self.method = method
@@ -133,7 +149,6 @@ class EgoController:
         self.start_lat = float(start_lat)
         self.init_speed = init_speed
         self.extend_route = extend_route
-        self.vclass = vclass
         self.respect_signals = respect_signals
         if network is None:
             from lexsumo.sumo.session import resolve_option_path
@@ -145,14 +160,15 @@ class EgoController:
         self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
         self.dt = float(sumo_module.simulation.getDeltaT())
         self.plan_dt = float(self.planner.config.dt)
-        if replan_every is None:
-            replan_every = max(1, int(round(self.plan_dt / self.dt)))
-        self.replan_every = int(replan_every)
+        self.substeps, self.replan_every = schedule(self.dt, self.plan_dt, replan_every)
+        h = self.dt / self.substeps
+        self._eval_n = 1 if self.substeps == 1 else max(1, math.ceil(h / EVAL_DT - 1e-9))
         self.link = EgoLink(sumo_module, self.net, ego_id, vclass)
         self.active = False
         self.finished = False
         self.end_reason: str | None = None
         self.takeover_at: float | None = None
+        self.compile_s = 0.0
         self.state: EgoState | None = None
         self.route: RoutePath | None = None
         self.perception: Perception | None = None
@@ -160,8 +176,14 @@ class EgoController:
         self._plan_t = 0.0
         self._n = 0
         self._observer = Observer(self.planner, self.params)
-        self._extender = RouteExtender(sumo_module, self.net, ego_id, vclass)
+        self._extender = RouteExtender(sumo_module, self.net, ego_id, vclass or "")
         self._since_plan = 0
+        self.gui = GuiView(sumo_module, ego_id, gui_delay_ms)
+
+    @property
+    def vclass(self) -> str:
+        """The ego's SUMO vehicle class ("" before takeover)."""
+        return self.link.vclass
 
     @property
     def length(self) -> float:
@@ -176,6 +198,13 @@ class EgoController:
     # ---------------------------------------------------------------- takeover
     def _takeover(self, t: float) -> None:
         st, idx = self.link.attach()
+        if self._vtype_planner:
+            assert self.link.vtype is not None
+            base = VehicleParams.from_dict(self.planner.config.vehicle)
+            self.planner = make_planner(self._planner_spec, self.link.vtype.vehicle_params(base))
+            self.params = self.planner.config.vehicle
+            self._observer = Observer(self.planner, self.params)
+        self._extender.vclass = self.vclass
         if self.start_lat:
             st = EgoState(st.x - self.start_lat * math.sin(st.yaw),
                           st.y + self.start_lat * math.cos(st.yaw), st.yaw, st.v)
@@ -187,11 +216,33 @@ class EgoController:
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
                                      self.vclass)
         self.perception.subscribe()
+        self._compile(t)
         if not self.observe:
             self.link.take_control()
+        self.gui.takeover()
         self._maybe_extend()
         self.active = True
         self.takeover_at = t
+
+    def _compile(self, t: float) -> None:
+        """Plan once on the takeover Scene (discarded, the planner reset) and score one
+        executed step, so that JIT compilation is out of ``plan_ms``: ``compile_s``."""
+        assert self.state is not None and self.perception is not None
+        t0 = time.perf_counter()
+        per = self.perception.perceive(self.state, t, self._walls(self.state))
+        if not self.observe:
+            self.planner.plan(per.scene)
+            self.planner.reset()
+        k = 1 if self.observe else self.substeps * self._eval_n
+        motion = np.zeros((k + 1, 4))
+        motion[:, 3] = self.state.v
+        self.planner.evaluate_motion(per.scene, motion, self.dt / k)
+        self.compile_s = time.perf_counter() - t0
+
+    def _walls(self, st: EgoState) -> list[dict]:
+        if not self.respect_signals or self.observe or self.route is None:
+            return []
+        return stop_lines(self.sumo, self.ego_id, self.route, st, self.length, self.radius)
 
     def _maybe_extend(self) -> None:
         """Keep at least EXTEND_AHEAD m of route ahead (``extend_route``): see
@@ -256,23 +307,23 @@ class EgoController:
         st = self.state
         sumo_coll = self.link.collided()
         t0 = time.perf_counter()
-        walls = (stop_lines(self.sumo, self.ego_id, self.route, st, self.length, self.radius)
-                 if self.respect_signals else [])
-        per = self.perception.perceive(st, t, walls)
+        per = self.perception.perceive(st, t, self._walls(st))
         own_coll = footprints_overlap(st, self.length, self.width, per.agents)
         t1 = time.perf_counter()
-        planned, plan_ms = False, 0.0
-        if self._plan is None or self._since_plan >= self.replan_every:
-            plan_ms, planned = self._replan(per.scene, t), True
-        u0, new_st, viol, t2, t3, t4 = self._execute(st, per.scene, t)
-        if not planned and self._surprised(viol):
+        ex = self._execute(st, per.scene, t, force=False)
+        t2 = time.perf_counter()
+        viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
+        t3 = time.perf_counter()
+        if self.substeps == 1 and not ex["planned"] and self._surprised(viol):
             # event-triggered re-plan: executing the stored plan would now violate a rule
             # it was planned to satisfy (e.g. a leader braked): plan again at once
-            plan_ms, planned = self._replan(per.scene, t), True
-            u0, new_st, viol, t2, t3, t4 = self._execute(st, per.scene, t)
-        self._since_plan = 1 if planned else self._since_plan + 1
-        plan = self._plan
-        self.link.command(new_st, float(u0[0]))
+            ex = self._execute(st, per.scene, t, force=True)
+            t2 = time.perf_counter()
+            viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
+            t3 = time.perf_counter()
+        self._since_plan = ex["since"]
+        new_st = ex["state"]
+        self.link.command(new_st, ex["accel_cmd"])
         s_new, lat_new = self.route.project(np.array([new_st.x, new_st.y]))
         self.link.check_on_route(lat_new, t + self.dt)
         if self.route.length - s_new <= 0.5 * self.length + ARRIVE_MARGIN:
@@ -280,14 +331,15 @@ class EgoController:
         else:
             self._maybe_extend()
         self._update_jaywalkers(t, np.array([new_st.x, new_st.y]))
-        t5 = time.perf_counter()
+        t4 = time.perf_counter()
         self.state = new_st
         self._n += 1
-        timing = StepTiming(perceive_ms=(t1 - t0) * 1e3,
-                            actuate_ms=((t3 - t2) + (t5 - t4)) * 1e3, eval_ms=(t4 - t3) * 1e3)
+        plan, u0 = ex["plan"], ex["u0"]
+        timing = StepTiming(perceive_ms=(t1 - t0) * 1e3, eval_ms=(t3 - t2) * 1e3,
+                            actuate_ms=((t2 - t1) - ex["plan_ms"] * 1e-3 + (t4 - t3)) * 1e3)
         return self._record(t, st, u0[0], u0[1], plan.rank, per, sumo_coll or own_coll,
-                            sumo_coll, viol, plan_ms=plan_ms, fallback=plan.fallback,
-                            planned=planned, timing=timing)
+                            sumo_coll, viol, plan_ms=ex["plan_ms"], fallback=ex["fallback"],
+                            planned=ex["planned"], timing=timing)
 
     def _replan(self, scene: Scene, t: float) -> float:
         """Plan from ``scene`` at ``t`` s; the plan's solve time ms."""
@@ -295,49 +347,53 @@ class EgoController:
         self._plan_t = t
         return float(self._plan.plan_ms)
 
-    def _execute(self, st: EgoState, scene: Scene, t: float) -> tuple:
-        """Input ``u0 (2,)`` of the stored plan for time t, the state after one SUMO step,
-        the violations of that executed step, and timestamps for the time split."""
+    def _input(self, t: float) -> np.ndarray:
+        """The stored plan's input ``(accel m/s², steer rad)`` for time ``t`` s."""
         u = np.asarray(self._plan.u, dtype=float).reshape(-1, 2)
-        u0 = u[min(int((t - self._plan_t + 1e-9) // self.plan_dt), len(u) - 1)]
-        t2 = time.perf_counter()
-        new = step_np(np.array([st.x, st.y, st.yaw, st.v]), float(u0[0]), float(u0[1]),
-                      self.dt, self.params)
-        new_st = EgoState(float(new[0]), float(new[1]), float(new[2]), float(new[3]))
-        loc = world_to_local(st, np.array([[new_st.x, new_st.y]]))[0]
-        motion = np.array([[0.0, 0.0, 0.0, st.v],
-                           [loc[0], loc[1], math.remainder(new_st.yaw - st.yaw, 2 * math.pi),
-                            new_st.v]])
-        t3 = time.perf_counter()
-        viol = self.planner.evaluate_motion(scene, motion, self.dt)
-        return u0, new_st, viol, t2, t3, time.perf_counter()
+        return u[min(int((t - self._plan_t + 1e-9) // self.plan_dt), len(u) - 1)]
+
+    def _execute(self, st: EgoState, scene: Scene, t: float, force: bool) -> dict[str, Any]:
+        """Integrate the plan's inputs over one SUMO step from ``st`` (planning at the
+        sub-steps due; ``force``: at ``t`` in any case): the new state, the motion
+        ``(substeps * eval_n + 1, 4)`` in the frame of ``st`` sampled every
+        ``sample_dt`` s, the first input ``u0``, the plan in effect at ``t``, plan ms."""
+        n, m = self.substeps, self._eval_n
+        h = self.dt / n
+        x = np.array([st.x, st.y, st.yaw, st.v])
+        rows = [np.array([0.0, 0.0, 0.0, st.v])]
+        since, plan_ms, planned, fallback = self._since_plan, 0.0, False, False
+        first_plan, u0, a_sum = None, None, 0.0
+        for k in range(n):
+            if force or self._plan is None or since >= self.replan_every:
+                cur = EgoState(*map(float, x))
+                sub = scene if k == 0 else rebase_scene(
+                    scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, k * h)
+                plan_ms += self._replan(sub, t + k * h)
+                self.gui.show_plan(self._plan, cur)
+                planned, since, force = True, 0, False
+                fallback = fallback or bool(self._plan.fallback)
+            u = self._input(t + k * h)
+            if k == 0:
+                first_plan, u0 = self._plan, u
+            for _ in range(m):
+                x = step_np(x, float(u[0]), float(u[1]), h / m, self.params)
+                rows.append(np.array([*local_pose(st, *x[:3]), x[3]]))
+            a_sum += float(u[0])
+            since += 1
+        new_st = EgoState(*map(float, x))
+        if not planned:
+            fallback = bool(first_plan.fallback)
+        return {"state": new_st, "motion": np.array(rows), "sample_dt": h / m, "u0": u0,
+                "plan": first_plan, "plan_ms": plan_ms, "planned": planned,
+                "fallback": fallback, "since": since,
+                "accel_cmd": float(u0[0]) if n == 1 else a_sum / n}
 
     def _surprised(self, viol: dict[str, float]) -> bool:
         """The executed step violates a rule ranked above the stored plan's rank."""
         return int(self.planner.rank(viol)) < int(self._plan.rank)
 
     def _observe_step(self, t: float) -> StepRecord | None:
-        assert self.perception is not None and self.route is not None
-        st = self.link.pose()
-        obs = None if st is None else self._observer.step_to(t, st)
-        rec = None
-        if obs is not None:
-            s = obs.start
-            rec = self._record(s.t, s.state, obs.accel, obs.steer, obs.rank, s.per,
-                               s.collision, s.collision, obs.violations,
-                               timing=StepTiming(perceive_ms=s.perceive_ms))
-        if st is None:
-            self.finished, self.end_reason = True, "arrived"
-            return rec
-        coll = self.link.collided()
-        t0 = time.perf_counter()
-        per = self.perception.perceive(st, t)
-        coll = coll or footprints_overlap(st, self.length, self.width, per.agents)
-        self._observer.prev = Sample(t, st, per, coll, (time.perf_counter() - t0) * 1e3)
-        self.state = st
-        self._update_jaywalkers(t, np.array([st.x, st.y]))
-        self._maybe_extend()
-        return rec
+        return observe_step(self, t)
 
     def close(self, flush: bool = True) -> None:
         """Drop this controller's subscriptions and, with ``flush``, run one more SUMO step

@@ -4,13 +4,20 @@
   agents) is the footprint centre: ``centre = front - length/2 · (cos ψ, sin ψ)``.
 * SUMO angles are navigational degrees (0 = north, clockwise); lexsumo's yaw ψ is rad
   CCW from +x: ``ψ = radians(90 - angle)``.
+
+:func:`rebase_scene` re-expresses a local-frame Scene in the frame of a later ego pose
+(the controller's re-plans inside a SUMO step longer than ``planner.dt``);
+:func:`schedule` relates SUMO's step to the planner's.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 
-from lexsumo.driving.scene import EgoState
+import numpy as np
+
+from lexsumo.driving.scene import EgoState, Scene
 
 
 def yaw_from_angle(angle_deg: float) -> float:
@@ -43,3 +50,50 @@ def sumo_from_ego(st: EgoState, length: float) -> tuple[float, float, float]:
     fx = st.x + 0.5 * length * math.cos(st.yaw)
     fy = st.y + 0.5 * length * math.sin(st.yaw)
     return fx, fy, angle_from_yaw(st.yaw)
+
+
+def local_pose(ref: EgoState, x: float, y: float, yaw: float) -> tuple[float, float, float]:
+    """World pose ``(x m, y m, yaw rad)`` in the local frame of ``ref`` (yaw wrapped)."""
+    c, s = math.cos(ref.yaw), math.sin(ref.yaw)
+    dx, dy = x - ref.x, y - ref.y
+    return c * dx + s * dy, -s * dx + c * dy, math.remainder(yaw - ref.yaw, 2 * math.pi)
+
+
+def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
+                 tau: float) -> Scene:
+    """``scene`` (local frame of the ego at time 0) seen from the ego at ``pose = (x m,
+    y m, yaw rad)`` of that frame, ``tau`` s later, at speed ``v`` m/s: lanes and goal
+    moved rigidly, agents advanced by their constant-velocity prediction (``agent_xy +
+    tau · agent_vel``) and then moved; padded rows stay zero. Lane speeds are kept."""
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    rot = np.array([[c, -s], [s, c]])  # p_new = (p_old - (x, y)) @ rot
+
+    def move(p: np.ndarray) -> np.ndarray:
+        return (np.asarray(p, dtype=np.float64) - np.array([x, y])) @ rot
+
+    lm, am = scene.lane_mask, scene.agent_mask
+    lane_xy = move(scene.lane_xy) * lm[:, None, None]
+    agent_xy = move(scene.agent_xy + tau * scene.agent_vel) * am[:, None]
+    agent_vel = (scene.agent_vel @ rot) * am[:, None]
+    head = np.where(am, np.remainder(scene.agent_heading - yaw + np.pi, 2 * np.pi) - np.pi,
+                    scene.agent_heading)
+    return scene._replace(lane_xy=lane_xy, agent_xy=agent_xy, agent_vel=agent_vel,
+                          agent_heading=head, goal_xy=move(scene.goal_xy),
+                          ego_v=np.asarray(v, dtype=np.float64))
+
+
+def schedule(dt: float, plan_dt: float, replan_every: int | None) -> tuple[int, int]:
+    """``(substeps, replan_every)`` for SUMO step ``dt`` s and planner step ``plan_dt``
+    s (see the module doc); warns once when ``dt`` is neither a multiple nor a divisor
+    of ``plan_dt``."""
+    r = plan_dt / dt if dt <= plan_dt else dt / plan_dt
+    if abs(r - round(r)) > 1e-6:
+        warnings.warn(f"SUMO step {dt:g} s is neither a multiple nor a divisor of the "
+                      f"planner step {plan_dt:g} s: plans are made every "
+                      f"{f'{max(1, round(r))} SUMO steps' if dt <= plan_dt else 'sub-step'}",
+                      RuntimeWarning, stacklevel=3)
+    n = 1 if dt <= plan_dt + 1e-9 else int(math.ceil(dt / plan_dt - 1e-9))
+    if replan_every is None:
+        replan_every = 1 if n > 1 else max(1, int(round(plan_dt / dt)))
+    return n, int(replan_every)

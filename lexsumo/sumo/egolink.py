@@ -12,10 +12,13 @@ from __future__ import annotations
 
 import contextlib
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from lexsumo.driving.dynamics import VehicleParams
+from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import EgoState
 from lexsumo.sumo.convert import ego_from_sumo, sumo_from_ego
 from lexsumo.sumo.network import NetworkGeometry
@@ -29,6 +32,91 @@ MAX_ROUTE_TURN = 1.2  # rad: sharper turns (and U-turns) are not taken by route 
 # has no junction area, so the min-rank decision there is to stop (see docs/SUMO.md)
 
 
+#: SUMO vehicle classes lexsumo can plan for (road vehicles on the bicycle model)
+PLANNABLE = ("passenger", "private", "taxi", "hov", "bus", "coach", "delivery", "truck",
+             "trailer", "emergency", "authority", "army", "vip", "motorcycle", "moped",
+             "evehicle", "custom1", "custom2")
+WHEELBASE_SHARE = 0.6  # wheelbase / length: lexsumo's default car (2.7 m of 4.5 m)
+
+
+@dataclass(frozen=True)
+class VType:
+    """The ego's SUMO vType, read at takeover: class, size m, accel / decel m/s², m/s, kg."""
+
+    type_id: str
+    vclass: str
+    length: float
+    width: float
+    accel: float
+    decel: float
+    emergency_decel: float
+    max_speed: float
+    min_gap: float
+    mass: float
+
+    @classmethod
+    def read(cls, sumo: Any, ego_id: str) -> VType:
+        """The vType of vehicle ``ego_id`` (libsumo / traci getters)."""
+        v = sumo.vehicle
+        mass = 1500.0
+        with contextlib.suppress(Exception):  # getMass: SUMO >= 1.13
+            mass = float(v.getMass(ego_id))
+        return cls(str(v.getTypeID(ego_id)), str(v.getVehicleClass(ego_id)),
+                   float(v.getLength(ego_id)), float(v.getWidth(ego_id)),
+                   float(v.getAccel(ego_id)), float(v.getDecel(ego_id)),
+                   float(v.getEmergencyDecel(ego_id)), float(v.getMaxSpeed(ego_id)),
+                   float(v.getMinGap(ego_id)), mass)
+
+    def check_plannable(self, ego_id: str) -> None:
+        """One-line ValueError for a class lexsumo cannot drive (bicycle, tram, rail ...)."""
+        if self.vclass not in PLANNABLE:
+            raise ValueError(f"ego {ego_id!r} is a {self.vclass!r} (vType {self.type_id!r}): "
+                             f"lexsumo plans road vehicles: {', '.join(PLANNABLE)}")
+
+    def vehicle_params(self, base: VehicleParams | None = None) -> VehicleParams:
+        """``VehicleParams`` of this vType: footprint ``length x width``, axles at
+        ``WHEELBASE_SHARE / 2`` of the length each side of the centre, ``a_max = accel``,
+        ``a_min = -min(emergencyDecel, max(decel, -base.a_min))`` (the strongest braking
+        lies between SUMO's comfortable and emergency decelerations), ``v_max = maxSpeed``,
+        mass; ``delta_max`` from ``base`` (default ``VehicleParams()``)."""
+        base = base or VehicleParams()
+        half = 0.5 * WHEELBASE_SHARE * self.length
+        brake = min(max(self.emergency_decel, self.decel), max(self.decel, -base.a_min))
+        return VehicleParams(l_f=half, l_r=half, length=self.length, width=self.width,
+                             mass=self.mass if self.mass > 0 else base.mass,
+                             a_min=-brake, a_max=self.accel if self.accel > 0 else base.a_max,
+                             delta_max=base.delta_max,
+                             v_max=self.max_speed if self.max_speed > 0 else base.v_max)
+
+
+def make_planner(planner: Any, vehicle: VehicleParams | None = None) -> PlannerLike:
+    """A planner from a ``PlannerLike`` (returned as is), a ``PlannerConfig``, a
+    ``[planner]`` dict or None (defaults); ``vehicle`` replaces the config's vehicle."""
+    if isinstance(planner, PlannerLike):
+        return planner
+    from lexsumo.driving.planner import Planner, PlannerConfig
+
+    if planner is None:
+        planner = {}
+    if isinstance(planner, dict):
+        planner = PlannerConfig.from_dict(planner)
+    if vehicle is not None:
+        planner = planner.replace(vehicle=vehicle)
+    return Planner(planner)
+
+
+def vehicle_explicit(planner: Any) -> bool:
+    """The user set the planner's vehicle (a dict with ``vehicle``, a ``PlannerConfig``
+    whose ``vehicle_explicit`` field says so or, without that field, whose vehicle is
+    not the default)."""
+    if planner is None:
+        return False
+    if isinstance(planner, dict):
+        return "vehicle" in planner
+    flag = getattr(planner, "vehicle_explicit", None)
+    return bool(flag) if flag is not None else planner.vehicle != VehicleParams()
+
+
 class EgoFault(RuntimeError):
     """The ego was lost (removed, teleported) or SUMO failed; ``reason`` says which."""
 
@@ -40,15 +128,19 @@ class EgoFault(RuntimeError):
 class EgoLink:
     """SUMO-side handle of vehicle ``ego_id``: every libsumo/traci call on the ego.
 
-    ``length``, ``width`` m are read at :meth:`attach`; ``pending_move`` is True while a
+    ``vtype`` (:class:`VType`), ``length``, ``width`` m and ``vclass`` (``vclass`` given,
+    else the vType's) are read at :meth:`attach`; ``pending_move`` is True while a
     commanded pose has not been applied by a ``simulationStep`` yet.
     """
 
-    def __init__(self, sumo: Any, net: NetworkGeometry, ego_id: str, vclass: str) -> None:
+    def __init__(self, sumo: Any, net: NetworkGeometry, ego_id: str,
+                 vclass: str | None = None) -> None:
         self.sumo = sumo
         self.net = net
         self.ego_id = ego_id
-        self.vclass = vclass
+        self.vclass = vclass or ""
+        self._vclass_given = vclass
+        self.vtype: VType | None = None
         self.length = self.width = 0.0
         self.pending_move = False
         self._present = False
@@ -61,11 +153,15 @@ class EgoLink:
         return self._present
 
     def attach(self) -> tuple[EgoState, int]:
-        """Subscribe to the ego and read its size; its pose and current route index."""
+        """Read the ego's vType (ValueError if lexsumo cannot plan its class) and subscribe
+        to it; its pose and current route index."""
         v, tc = self.sumo.vehicle, self.sumo.constants
+        self.vtype = VType.read(self.sumo, self.ego_id)
+        self.vtype.check_plannable(self.ego_id)
+        self.vclass = self._vclass_given or self.vtype.vclass
         v.subscribe(self.ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ROAD_ID,
                                   tc.VAR_ROUTE_INDEX])
-        self.length, self.width = float(v.getLength(self.ego_id)), float(v.getWidth(self.ego_id))
+        self.length, self.width = self.vtype.length, self.vtype.width
         r = self._results()
         return self._pose(r), r[tc.VAR_ROUTE_INDEX]
 

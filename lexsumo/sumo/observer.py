@@ -8,14 +8,17 @@ the baseline's records are directly comparable with the planners'.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from lexsumo.driving.dynamics import VehicleParams
 from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import EgoState, world_to_local
-from lexsumo.sumo.perceive import Perceived
+from lexsumo.schema import StepRecord, StepTiming
+from lexsumo.sumo.perceive import Perceived, footprints_overlap
 
 
 @dataclass(frozen=True)
@@ -69,3 +72,30 @@ class Observer:
         p = self.params
         sb = float(np.clip(yaw_rate * p.l_r / v, -0.99, 0.99))
         return math.atan(math.tan(math.asin(sb)) * (p.l_f + p.l_r) / p.l_r)
+
+
+def observe_step(ctrl: Any, t: float) -> StepRecord | None:
+    """One observed SUMO step of ``ctrl`` (an ``EgoController`` with ``method="sumo"``):
+    the record of the step that ended at ``t`` s (None at the first), the new sample."""
+    assert ctrl.perception is not None and ctrl.route is not None
+    obs_ = ctrl._observer
+    st = ctrl.link.pose()
+    obs = None if st is None else obs_.step_to(t, st)
+    rec = None
+    if obs is not None:
+        s = obs.start
+        rec = ctrl._record(s.t, s.state, obs.accel, obs.steer, obs.rank, s.per, s.collision,
+                           s.collision, obs.violations,
+                           timing=StepTiming(perceive_ms=s.perceive_ms))
+    if st is None:
+        ctrl.finished, ctrl.end_reason = True, "arrived"
+        return rec
+    coll = ctrl.link.collided()
+    t0 = time.perf_counter()
+    per = ctrl.perception.perceive(st, t)
+    coll = coll or footprints_overlap(st, ctrl.length, ctrl.width, per.agents)
+    obs_.prev = Sample(t, st, per, coll, (time.perf_counter() - t0) * 1e3)
+    ctrl.state = st
+    ctrl._update_jaywalkers(t, np.array([st.x, st.y]))
+    ctrl._maybe_extend()
+    return rec
