@@ -28,6 +28,8 @@ CLAIMS = {
     "rural": (1, 3.5, 22.22, set()),
     "grid": (1, 3.2, 13.89, {"B1"}),
 }
+# networks checked by the rebuild only (turn lanes, a ring: not the CLAIMS layout)
+REBUILT = {*CLAIMS, "roundabout", "junction"}
 
 
 def _read(name: str) -> sumolib.net.Net:
@@ -46,7 +48,7 @@ def _normal_edges(n: sumolib.net.Net) -> list:
 
 
 def test_every_network_directory_is_claimed():
-    assert set(netbuild.available()) == set(CLAIMS)
+    assert set(netbuild.available()) == REBUILT
 
 
 def test_lanes_sidewalks_and_speeds(net):
@@ -158,7 +160,7 @@ def _strip_comments(text: str) -> str:
 
 def test_netbuild_reproduces_the_committed_networks(tmp_path):
     assert netbuild.main(["--out", str(tmp_path)]) == 0
-    for name in CLAIMS:
+    for name in sorted(REBUILT):
         built = (tmp_path / f"{name}.net.xml").read_text()
         committed = (NETWORKS / name / f"{name}.net.xml").read_text()
         assert _strip_comments(built) == _strip_comments(committed), name
