@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import importlib
 
-BENCHES = ("solvers", "planner", "sim", "batch", "quality")
+BENCHES = ("solvers", "planner", "sim", "batch", "quality", "cities")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -1,0 +1,71 @@
+"""The ``lexsumo bench cities`` harness on a representative subset, asserting the targets.
+
+The shipped signalised junction and the wheel's ``cross`` game: 1 auto ego, 20 s, 0.1 s
+steps, the planner against SUMO's own driver on the same ego and window. Targets
+(issue "Drive real junctions by the rules"): distance >= 0.9x SUMO's driver, no ego
+collision (SUMO's detection), no red-light crossing (SUMO's signal state), <= 2 % of
+the steps off the drivable area, no stop > 10 s while SUMO's driver moved, and SUMO's
+own driver never at the collision rank 0.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from lexsumo.bench import cities
+from lexsumo.sumo.redlight import Crossing, SignalWatch
+
+CASES = [("junction", 60.0), ("cross", 20.0)]
+
+
+class _Veh:
+    def __init__(self, seq):
+        self.seq = iter(seq)
+        self.road = "WC"
+
+    def getNextTLS(self, vid):  # noqa: N802 - SUMO's name
+        return next(self.seq)
+
+    def getRoadID(self, vid):  # noqa: N802
+        return self.road
+
+
+class _Sumo:
+    def __init__(self, seq):
+        self.vehicle = _Veh(seq)
+
+
+def test_signal_watch_logs_the_state_before_the_stop_line():
+    seq = [[("C", 13, 20.0, "r")], [("C", 13, 4.0, "r")], [], [("D", 2, 80.0, "G")],
+           [("D", 2, 3.0, "G")], [("E", 0, 50.0, "G")]]
+    w = SignalWatch(ego_id="ego")
+    fake = _Sumo(seq)
+    for i in range(len(seq)):
+        w(i * 0.5, fake)
+    assert w.crossings == [Crossing(1.0, "C", 13, "r", 4.0), Crossing(2.5, "D", 2, "G", 3.0)]
+    assert [c.tls for c in w.red_crossings] == ["C"]
+
+
+def test_make_config_sets_the_step_length(tmp_path):
+    from lexsumo.sumo.config import read_sumocfg
+
+    for net in ("junction", "cross"):
+        cfg = read_sumocfg(cities.make_config(net, 0.5, 400.0, tmp_path / net / "x.sumocfg"))
+        assert cfg.step_length == 0.5 and cfg.end >= 400.0 and cfg.net_file.is_file()
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize(("network", "begin"), CASES)
+def test_planner_meets_the_city_targets(network, begin, tmp_path):
+    case = {"network": network, "step": 0.1, "ego": 0, "begin": begin, "duration": 20.0}
+    row = cities.run_pair(case, tmp_path)
+    p, s = row["planner"], row["sumo"]
+    figures = cities._line(row)
+    assert row["same_ego"], figures
+    assert s["distance_m"] > 20.0, figures  # SUMO's driver moves in this window
+    assert 0 not in s["ranks"], figures  # SUMO's driver in its queue: not at rank 0
+    assert p["collisions"] == 0, figures
+    assert p["red_crossings"] == 0, (figures, p["red_detail"])
+    assert row["distance_ratio"] >= cities.TARGETS["distance_ratio"], figures
+    assert p["offroad_share"] <= cities.TARGETS["offroad_share"], figures
+    assert p["stop_while_sumo_moved_s"] <= cities.TARGETS["max_stop_s"], figures
