@@ -16,8 +16,9 @@ import numpy as np
 from lexsumo.core.solvers import METHODS, OPTIONS
 from lexsumo.driving.dynamics import VehicleParams
 from lexsumo.driving.rules.driving import PAPER_RULES
+from lexsumo.driving.rules.traffic import TRAFFIC_RULEBOOK
 
-__all__ = ["METHOD_OPTIONS", "SOLVER_FIELDS", "PlannerConfig"]
+__all__ = ["DEFAULT_RULEBOOK", "METHOD_OPTIONS", "RULEBOOKS", "SOLVER_FIELDS", "PlannerConfig"]
 
 # The planner's defaults per method (solver option names), its real-time budgets: the one
 # home of the planner's lam0/rho/max_iter defaults (an option absent here takes the core's
@@ -35,14 +36,48 @@ METHOD_OPTIONS: dict[str, dict[str, Any]] = {
 SOLVER_FIELDS = {"lambda0": "lam0", "rho": "rho", "max_iter": "max_iter"}
 
 
+#: rulebook presets (``planner.rulebook``): rule tables, most important first.
+#: ``paper``: the paper's Table I (offline case studies, jaywalker / post_overtake
+#: scenarios); ``traffic``: real junctions (docs/RULES.md).
+RULEBOOKS: dict[str, tuple[dict[str, Any], ...]] = {
+    "paper": tuple({"name": n} for n in PAPER_RULES),
+    "traffic": TRAFFIC_RULEBOOK,
+}
+DEFAULT_RULEBOOK = "paper"  # when neither planner.rules nor planner.rulebook is given
+
+
 def _default_rules() -> list[dict[str, Any]]:
-    return [{"name": n} for n in PAPER_RULES]
+    return [dict(r) for r in RULEBOOKS[DEFAULT_RULEBOOK]]
+
+
+def _resolve_rules(rules: Any, rulebook: Any) -> tuple[Any, str]:
+    """(rule tables, rulebook name): explicit ``rules`` win (backwards compatible); a
+    ``rulebook`` preset name fills them; rules equal to a preset are that preset."""
+    if rulebook is not None and rulebook not in RULEBOOKS and rulebook != "custom":
+        raise ValueError(f"planner.rulebook: unknown {rulebook!r}; valid: "
+                         f"{', '.join(RULEBOOKS)}")
+    presets = {k: [dict(r) for r in v] for k, v in RULEBOOKS.items()}
+    if rules is None:
+        name = rulebook if rulebook in RULEBOOKS else DEFAULT_RULEBOOK
+        return tuple(presets[name]), name
+    given = [r if isinstance(r, dict) else list(r) for r in rules] \
+        if isinstance(rules, list | tuple) else rules
+    match = next((k for k, v in presets.items() if given == v), None)
+    if rulebook in RULEBOOKS and match is not None:  # e.g. replace(rulebook=...) on a preset
+        return tuple(presets[rulebook]), rulebook
+    if rulebook in RULEBOOKS and match != rulebook:
+        raise ValueError("planner.rulebook: give either a rulebook preset or planner.rules, "
+                         "not both")
+    return rules, match or "custom"
 
 
 @dataclass(frozen=True)
 class PlannerConfig:
     """Planner configuration (e.g. a scenario's ``[planner]`` table).
 
+    ``rulebook``: a preset name (``RULEBOOKS``: ``"paper"`` | ``"traffic"``) filling
+    ``rules``; ``None`` = ``DEFAULT_RULEBOOK``; after validation it names the preset in
+    use (``"custom"`` for explicit rules matching none).
     ``rules``: list of ``{"name": ..., **params}`` in rulebook order (most important
     first); an entry may be a list of such tables: rules of equal priority forming one
     level (violations summed), e.g. ``[{name="a"}, [{name="b"}, {name="c"}]]``;
@@ -65,7 +100,8 @@ class PlannerConfig:
     lambda0: float | None = None
     rho: float | None = None
     max_iter: int | None = None
-    rules: tuple[dict[str, Any], ...] = field(default_factory=lambda: tuple(_default_rules()))
+    rules: tuple[dict[str, Any], ...] | None = None
+    rulebook: str | None = None
     rule_modules: tuple[str, ...] = ()
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     warm_start: bool = False
@@ -96,7 +132,8 @@ class PlannerConfig:
                 raise ValueError(f"planner.{key}: expected an integer >= 1, got {v!r}")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool):
             raise ValueError(f"planner.seed: expected an integer, got {self.seed!r}")
-        rules = self.rules
+        rules, book = _resolve_rules(self.rules, self.rulebook)
+        object.__setattr__(self, "rulebook", book)
         if not isinstance(rules, list | tuple) or not rules:
             raise ValueError("planner.rules: expected a non-empty list of {name=..., ...}")
         norm: list[Any] = []

@@ -22,9 +22,13 @@ import numpy as np
 MAX_LANES = 8
 LANE_POINTS = 24
 MAX_AGENTS = 16
+MAX_STOPS = 8  # stop-line segments (traffic lights)
+MAX_ZONES = 8  # right-of-way conflict zones
 
 KIND_PEDESTRIAN = 0
 KIND_VEHICLE = 1
+
+ON_ROAD_UNKNOWN = -1.0  # agent_on_road: decide by distance to the lanes (paper)
 
 
 class EgoState(NamedTuple):
@@ -57,6 +61,18 @@ class Scene(NamedTuple):
     agent_mask: np.ndarray  # (A,) bool, valid agents
     goal_xy: np.ndarray  # (2,) m, the route reference point progress is measured towards
     ego_v: np.ndarray  # () m/s, ego speed at t = 0 (local state is (0, 0, 0, ego_v))
+    # --- traffic rulebook inputs (defaults: none; the paper rules ignore them) ---
+    agent_on_road: np.ndarray = np.full(MAX_AGENTS, ON_ROAD_UNKNOWN)  # (A,) 1 road/crossing,
+    # 0 sidewalk (by SUMO lane type), -1 unknown (distance band)
+    stop_xy: np.ndarray = np.zeros((MAX_STOPS, 2))  # (S, 2) m, stop-line centre
+    stop_heading: np.ndarray = np.zeros(MAX_STOPS)  # (S,) rad, approach travel direction
+    stop_half_width: np.ndarray = np.zeros(MAX_STOPS)  # (S,) m, half the lane width
+    stop_active: np.ndarray = np.zeros(MAX_STOPS)  # (S,) 1.0 red / stoppable yellow, else 0
+    zone_xy: np.ndarray = np.zeros((MAX_ZONES, 2))  # (Z, 2) m, conflict-zone centre
+    zone_radius: np.ndarray = np.zeros(MAX_ZONES)  # (Z,) m
+    zone_t0: np.ndarray = np.zeros(MAX_ZONES)  # (Z,) s, a foe with priority predicted in
+    zone_t1: np.ndarray = np.zeros(MAX_ZONES)  # (Z,) s, the zone over [t0, t1]
+    zone_mask: np.ndarray = np.zeros(MAX_ZONES, dtype=bool)  # (Z,) bool, valid zones
 
 
 def _pad(a: np.ndarray, n: int, fill: float = 0.0) -> np.ndarray:
@@ -84,6 +100,8 @@ def make_scene(
     agents: list[dict],
     goal_xy: tuple[float, float],
     ego_v: float,
+    stops: list[dict] | None = None,
+    zones: list[dict] | None = None,
 ) -> Scene:
     """Build a padded Scene from plain lists (local frame).
 
@@ -92,6 +110,8 @@ def make_scene(
     agents: dicts with ``xy`` (2,), ``vel`` (2,), ``heading`` rad, ``length`` m,
         ``width`` m, ``mass`` kg, ``kind`` KIND_*.
     Lanes/agents beyond MAX_LANES/MAX_AGENTS are dropped (callers sort by distance).
+    Traffic inputs (see :func:`traffic_fields`): agents' optional ``on_road``, ``stops``
+    and ``zones``.
     """
     L, A = MAX_LANES, MAX_AGENTS
     lanes = list(lanes)[:L]
@@ -125,7 +145,38 @@ def make_scene(
         agent_mask=agent_mask,
         goal_xy=np.asarray(goal_xy, dtype=np.float64),
         ego_v=np.asarray(ego_v, dtype=np.float64),
+        **traffic_fields(agents, stops or [], zones or []),
     )
+
+
+def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict]) -> dict:
+    """The padded traffic-rule fields of a Scene from plain lists (local frame).
+
+    agents: optional ``on_road`` (1 road/crossing, 0 sidewalk, -1 unknown).
+    stops: ``xy (2,)`` m stop-line centre, ``heading`` rad (travel direction),
+        ``half_width`` m, ``active`` (1 must stop, 0 may pass). At most MAX_STOPS.
+    zones: ``xy (2,)`` m, ``radius`` m, ``t0``/``t1`` s (a foe with priority predicted in
+        the zone over [t0, t1]). At most MAX_ZONES.
+    """
+    on_road = np.full(MAX_AGENTS, ON_ROAD_UNKNOWN)
+    for i, a in enumerate(list(agents)[:MAX_AGENTS]):
+        on_road[i] = float(a.get("on_road", ON_ROAD_UNKNOWN))
+    S, Z = MAX_STOPS, MAX_ZONES
+    out = {"agent_on_road": on_road, "stop_xy": np.zeros((S, 2)), "stop_heading": np.zeros(S),
+           "stop_half_width": np.zeros(S), "stop_active": np.zeros(S),
+           "zone_xy": np.zeros((Z, 2)), "zone_radius": np.zeros(Z), "zone_t0": np.zeros(Z),
+           "zone_t1": np.zeros(Z), "zone_mask": np.zeros(Z, dtype=bool)}
+    for i, st in enumerate(list(stops)[:S]):
+        out["stop_xy"][i] = st["xy"]
+        out["stop_heading"][i] = st["heading"]
+        out["stop_half_width"][i] = st["half_width"]
+        out["stop_active"][i] = float(st.get("active", 1.0))
+    for i, z in enumerate(list(zones)[:Z]):
+        out["zone_xy"][i] = z["xy"]
+        out["zone_radius"][i] = z["radius"]
+        out["zone_t0"][i], out["zone_t1"][i] = z["t0"], z["t1"]
+        out["zone_mask"][i] = True
+    return out
 
 
 def world_to_local(ego: EgoState, xy: np.ndarray) -> np.ndarray:

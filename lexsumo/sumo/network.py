@@ -63,10 +63,19 @@ class NetworkGeometry:
         self.edge_next: dict[str, list[str]] = {}  # normal edge -> normal successor edges
         self.edge_allowed: dict[str, frozenset] = {}
         self._via: dict[tuple[str, str], list[str]] = {}  # (from edge, to edge) -> internal lanes
+        self.lane_function: dict[str, str] = {}  # crossing / walkingarea lane id -> function
+        self.crossings: dict[str, tuple[np.ndarray, float]] = {}  # lane id -> (shape, width)
+        self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
+        self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
         for edge in net.getEdges(withInternal=True):
             eid = edge.getID()
             func = edge.getFunction()
             if func in ("crossing", "walkingarea"):
+                for lane in edge.getLanes():
+                    self.lane_function[lane.getID()] = func
+                    if func == "crossing":
+                        self.crossings[lane.getID()] = (
+                            np.asarray(lane.getShape(), dtype=float)[:, :2], lane.getWidth())
                 continue
             self.edge_lanes[eid] = []
             allowed_e: set[str] = set()
@@ -98,6 +107,11 @@ class NetworkGeometry:
                 vias: list[str] = []
                 for c in conns:
                     via = c.getViaLaneID()
+                    k_from = self.lane_index.get(c.getFromLane().getID())
+                    if k_from is not None:
+                        self.lane_next_edges.setdefault(k_from, set()).add(tid)
+                    if via:
+                        self.via_from.setdefault(via, set()).add(c.getFromLane().getID())
                     for _ in range(8):  # follow the internal chain to the next normal edge
                         if not via or via in vias or via not in self.lane_index:
                             break
@@ -189,12 +203,18 @@ class NetworkGeometry:
             if b not in self.edge_next.get(a, []):
                 raise ValueError(f"{what}: edge {b!r} does not follow {a!r} in {self.path.name}")
 
-    def route_lanes(self, edges: list[str]) -> set[int]:
+    def route_lanes(self, edges: list[str], strict: bool = False) -> set[int]:
         """Lane indices whose direction matches the route: the lanes of its edges, the
-        internal lanes joining consecutive edges, and the lanes of the last edge's successors."""
+        internal lanes joining consecutive edges, and the lanes of the last edge's successors.
+        ``strict``: of an edge followed by another route edge only the lanes connected to it
+        (the route continues from them)."""
         out: set[int] = set()
-        for e in edges:
-            out.update(self.edge_lanes.get(e, []))
+        for i, e in enumerate(edges):
+            lanes = self.edge_lanes.get(e, [])
+            if strict and i + 1 < len(edges):
+                cont = [k for k in lanes if edges[i + 1] in self.lane_next_edges.get(k, ())]
+                lanes = cont or lanes
+            out.update(lanes)
         for a, b in zip(edges[:-1], edges[1:], strict=False):
             out.update(self.lane_index[v] for v in self._via.get((a, b), []))
         if edges:

@@ -34,9 +34,11 @@ from lexsumo.driving.scene import (
     EgoState,
     Scene,
     resample_polyline,
+    traffic_fields,
     vec_world_to_local,
     world_to_local,
 )
+from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
 from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project
 from lexsumo.sumo.route import RoutePath
@@ -71,6 +73,8 @@ class Agent:
     mass: float
     kind: int
     dist: float = 0.0
+    lane: str = ""  # SUMO lane id ("" unknown)
+    on_road: float = -1.0  # persons: 1 road / crossing, 0 sidewalk, -1 unknown
 
 
 @dataclass
@@ -99,17 +103,21 @@ class Perception:
     ) -> None:
         self.sumo, self.net, self.ego_id, self.route = sumo, net, ego_id, route
         self.radius, self.vclass = float(radius), vclass
-        self.ok_lanes = net.route_lanes(route.edges)
+        self.ok_lanes = net.route_lanes(route.edges, strict=True)
         self._route_profile()
+        self.stop_walls = True  # pass the controller's red-light walls (paper rulebook)
+        self._tls_cache: dict = {}
+        self._foe_cache: dict = {}
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         tc = sumo.constants
         self._veh_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH,
-                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS]
+                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID]
         # persons: no VAR_LENGTH/VAR_WIDTH (libsumo 1.28 files them under the person's
         # type id in context results); the Scene uses PERSON_SIZE instead
-        self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
+        self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID,
+                          tc.VAR_VEHICLE]
         self._tc = tc
 
     def subscribe(self) -> None:
@@ -122,7 +130,7 @@ class Perception:
 
     def route_changed(self) -> None:
         """Recompute the direction flags and speed profile after the route was extended."""
-        self.ok_lanes = self.net.route_lanes(self.route.edges)
+        self.ok_lanes = self.net.route_lanes(self.route.edges, strict=True)
         self._route_profile()
         self._lane_cache_xy = None
 
@@ -170,15 +178,16 @@ class Perception:
         keep = [k for k in range(len(idx))
                 if idx[k] in self.ok_lanes or not self.net.lanes[idx[k]].internal]
         idx, dist = idx[keep], dist[keep]
-        # route lanes first among equally near ones; cap at MAX_LANES by distance
+        # route lanes (incl. the junction's internal lanes) first, then by distance
         order = sorted(range(len(idx)),
-                       key=lambda k: (round(dist[k], 1), idx[k] not in self.ok_lanes))
+                       key=lambda k: (idx[k] not in self.ok_lanes, round(dist[k], 1)))
         order = order[:MAX_LANES]
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
              "ids": [], "s0": np.full(L, np.nan), "s1": np.full(L, np.nan)}
         s_now = self.route._last_s
+        best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # current edge: continues?
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
@@ -186,7 +195,7 @@ class Perception:
             poly = crop_polyline(lane.shape, lane.s, s_c - back, s_c + fwd)
             c["xy"][row] = resample_polyline(poly, LANE_POINTS)
             c["width"][row] = lane.width
-            c["ok"][row] = 1.0 if idx[k] in self.ok_lanes else 0.0
+            c["ok"][row] = 1.0 if best.get(lane.id, idx[k] in self.ok_lanes) else 0.0
             c["speed"][row] = lane.speed
             c["mask"][row] = True
             c["ids"].append(lane.id)
@@ -210,6 +219,8 @@ class Perception:
             yaw = yaw_from_angle(r[tc.VAR_ANGLE])
             c, s = math.cos(yaw), math.sin(yaw)
             speed = r[tc.VAR_SPEED]
+            lane_id = r.get(tc.VAR_LANE_ID, "")
+            on_road = -1.0
             if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
                 x, y = centre_from_front(px, py, yaw, length)
@@ -217,7 +228,10 @@ class Perception:
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
+                if r.get(tc.VAR_VEHICLE, ""):
+                    continue  # riding in a vehicle: not a pedestrian
                 x, y = px, py
+                on_road = lanegraph.person_on_road(self.net, lane_id, np.array([x, y]))
                 prev = self._prev_person.get(aid)
                 if prev is not None and t - prev[0] > 1e-9:
                     vx, vy = (x - prev[1]) / (t - prev[0]), (y - prev[2]) / (t - prev[0])
@@ -227,7 +241,8 @@ class Perception:
                 length = width = PERSON_SIZE
                 mass, kind = PERSON_MASS, KIND_PEDESTRIAN
             d = math.hypot(x - ego.x, y - ego.y)
-            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d))
+            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d,
+                             lane_id, on_road))
         self._prev_person = seen
         out.sort(key=lambda a: (a.dist, a.id))
         return out, len(out)
@@ -249,7 +264,7 @@ class Perception:
         lw = self._lanes_world(xy)
         lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
         agents, n = self.agents(ego, t)
-        extra = extra or []
+        extra = [e for e in (extra or []) if self.stop_walls]
         agents = agents[: MAX_AGENTS - len(extra)]
         A = MAX_AGENTS
         a_xy, a_vel = np.zeros((A, 2)), np.zeros((A, 2))
@@ -269,6 +284,8 @@ class Perception:
             a_len[:k], a_wid[:k], a_mass[:k] = m[:, 5], m[:, 6], m[:, 7]
             a_kind[:k] = m[:, 8].astype(np.int64)
             a_mask[:k] = True
+        a_on = np.full(A, -1.0)
+        a_on[len(extra):len(extra) + len(agents)] = [a.on_road for a in agents]
         goal = world_to_local(ego, self.route.point(s_ego + self.radius))
         scene = Scene(
             lane_xy=lane_xy, lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
@@ -276,8 +293,34 @@ class Perception:
             agent_xy=a_xy, agent_vel=a_vel, agent_heading=a_head, agent_length=a_len,
             agent_width=a_wid, agent_mass=a_mass, agent_kind=a_kind, agent_mask=a_mask,
             goal_xy=np.asarray(goal, dtype=np.float64), ego_v=np.asarray(ego.v, np.float64),
+            agent_on_road=a_on, **self.traffic(ego, agents),
         )
         return Perceived(scene, agents, n, s_ego, lat, list(lw["ids"]))
+
+
+    def traffic(self, ego: EgoState, agents: list[Agent]) -> dict:
+        """The Scene's stop-line and conflict-zone fields in the ego frame (padded)."""
+        stops = lanegraph.stop_line_rows(self.sumo, self.net, self.ego_id, self.route.edges,
+                                         ego.v, self.radius, self._tls_cache)
+        vehicles = {a.id: (a.lane, a.x, a.y, math.hypot(a.vx, a.vy), a.length)
+                    for a in agents if a.kind == KIND_VEHICLE}
+        zones = lanegraph.yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,
+                                      self._foe_cache)
+        s_ego = self.route._last_s
+        sel = (self.route.s >= s_ego - 5.0) & (self.route.s <= s_ego + 40.0)
+        persons = {a.id: a.lane for a in agents if a.kind == KIND_PEDESTRIAN and a.lane}
+        if persons and sel.sum() >= 2:
+            zones += lanegraph.crossing_zones(self.net, self.route.xy[sel], persons)
+        for st in stops:
+            st["xy"] = world_to_local(ego, st["xy"])
+            st["heading"] = math.remainder(st["heading"] - ego.yaw, 2 * math.pi)
+        for z in zones:
+            z["xy"] = world_to_local(ego, z["xy"])
+        zones.sort(key=lambda z: float(np.hypot(*z["xy"])))
+        stops.sort(key=lambda st: float(np.hypot(*st["xy"])))
+        out = traffic_fields([], stops, zones)
+        del out["agent_on_road"]
+        return out
 
 
 def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:

@@ -5,6 +5,10 @@ Rules: ``avoid_collision``, ``drivable_area``, ``speed_limit``, ``lane_centering
 from their own module with ``lexsumo.register_rule(name, factory)`` where
 ``factory(**params) -> fn(states (K, 4), times (K,), scene) -> violation >= 0``, and names
 the module in ``PlannerConfig(rule_modules=[...])``.
+
+Traffic rules (``traffic.py``, the ``traffic`` rulebook ``TRAFFIC_RULEBOOK``):
+``traffic_light``, ``right_of_way``, ``safe_distance``, ``curve_speed``,
+``progress_rate``; order and rationale in docs/RULES.md.
 """
 
 from lexsumo.driving.rules.driving import (  # noqa: F401
@@ -14,4 +18,13 @@ from lexsumo.driving.rules.driving import (  # noqa: F401
     lane_centering,
     progress,
     speed_limit,
+)
+from lexsumo.driving.rules.traffic import (  # noqa: F401
+    TRAFFIC_RULEBOOK,
+    TRAFFIC_RULES,
+    curve_speed,
+    progress_rate,
+    right_of_way,
+    safe_distance,
+    traffic_light,
 )

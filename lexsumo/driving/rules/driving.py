@@ -24,6 +24,8 @@ from lexsumo.core.rulebook import register_rule
 from lexsumo.driving.rules.geometry import (
     BIG,
     agent_positions,
+    capsule_distance,
+    capsule_layout,
     disc_centres,
     disc_layout,
     ego_velocity,
@@ -54,6 +56,8 @@ def avoid_collision(
     ego_length: float = 4.5,
     ego_width: float = 1.8,
     ego_mass: float = 1500.0,
+    footprint: str = "discs",
+    lane_type: bool = False,
 ) -> RuleFn:
     """Kinetic-energy transfer times squared penetration into (footprint + safety distance).
 
@@ -68,7 +72,15 @@ def avoid_collision(
     a lane width + ``off_road_margin`` m of some lane's centre line (the margin keeps
     the full distance for people at the kerb edge or about to step in); this depends on
     the scene only, never on the decision. Units kJ·m².
+
+    Traffic options (the paper keeps the defaults): ``footprint="capsule"`` replaces the
+    discs by one capsule per body (radius w/2, :func:`capsule_layout`), which never
+    inflates a long vehicle beyond its width (three discs make a 12.5 x 2.4 m bus 4.8 m
+    wide); ``lane_type=True`` takes a pedestrian's road/sidewalk status from
+    ``scene.agent_on_road`` (SUMO's lane type) where it is known (>= 0).
     """
+    if footprint not in ("discs", "capsule"):
+        raise ValueError(f"footprint: expected 'discs' or 'capsule', got {footprint!r}")
     _positive("safety_ped", safety_ped, True)
     _positive("safety_ped_off_road", safety_ped_off_road, True)
     _positive("off_road_margin", off_road_margin, True)
@@ -79,21 +91,31 @@ def avoid_collision(
     e_off, e_rad = disc_layout(ego_length, ego_width, int(n_discs))
 
     def fn(states: Any, times: Any, scene: Any) -> Any:
-        ego_c = disc_centres(states[:, :2], states[:, 2], e_off)  # (K, ne, 2)
         a_xy = agent_positions(scene, times)  # (K, A, 2)
-        a_off, a_rad = disc_layout(scene.agent_length, scene.agent_width, int(agent_discs))
-        a_c = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])  # (K, A, na, 2)
-        diff = ego_c[:, None, :, None, :] - a_c[:, :, None, :, :]  # (K, A, ne, na, 2)
-        dist = safe_norm(diff)
         # pedestrians off every lane (sidewalk) get the smaller safety distance
         d_lane = polyline_distance(a_xy, scene.lane_xy, scene.lane_mask)  # (K, A, L)
         near = d_lane <= 0.5 * scene.lane_width + off_road_margin
         on_road = jnp.any(near & scene.lane_mask, axis=-1)
+        if lane_type:
+            known = scene.agent_on_road[None, :] >= 0
+            on_road = jnp.where(known, scene.agent_on_road[None, :] > 0.5, on_road)
         ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
         safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
-        reach = e_rad + a_rad[None, :] + safety  # (K, A)
-        pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
-        pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
+        if footprint == "capsule":
+            e_half, e_r = capsule_layout(ego_length, ego_width)
+            a_half, a_r = capsule_layout(scene.agent_length, scene.agent_width)
+            dist = capsule_distance(states[:, None, :2], states[:, None, 2], e_half, a_xy,
+                                    scene.agent_heading[None, :], a_half[None, :])  # (K, A)
+            pen = jnp.maximum(0.0, e_r + a_r[None, :] + safety - dist)
+            pen2 = pen * pen
+        else:
+            ego_c = disc_centres(states[:, :2], states[:, 2], e_off)  # (K, ne, 2)
+            a_off, a_rad = disc_layout(scene.agent_length, scene.agent_width, int(agent_discs))
+            a_c = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])  # (K, A, na, 2)
+            dist = safe_norm(ego_c[:, None, :, None, :] - a_c[:, :, None, :, :])
+            reach = e_rad + a_rad[None, :] + safety  # (K, A)
+            pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
+            pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
         m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
         v_rel = ego_velocity(states)[:, None, :] - scene.agent_vel[None, :, :]
         energy = 0.5e-3 * m_eff[None, :] * (jnp.sum(v_rel * v_rel, axis=-1) + v_floor**2)

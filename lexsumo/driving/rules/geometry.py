@@ -109,3 +109,35 @@ def agent_positions(scene: Any, times: Any) -> Any:
 def ego_velocity(states: Any) -> Any:
     """Ego velocity vectors ``(K, 2)`` m/s (along the heading)."""
     return states[:, 3:4] * jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], axis=-1)
+
+
+def capsule_layout(length: Any, width: Any) -> tuple[Any, Any]:
+    """A ``length × width`` rectangle as a capsule: (half axis length m, radius m).
+
+    The axis runs along the heading; radius ``width / 2`` and half axis
+    ``max(0, length - width) / 2``, so the capsule never reaches beyond the rectangle
+    (its corners are cut by ``(√2 - 1) width / 2``, covered by the safety distance).
+    """
+    length, width = jnp.asarray(length), jnp.asarray(width)
+    return 0.5 * jnp.maximum(length - width, 0.0), 0.5 * width
+
+
+def _point_segment(p: Any, a: Any, b: Any) -> Any:
+    """Distance from points ``p (..., 2)`` to segments ``a, b (..., 2)`` -> ``(...)``."""
+    d = b - a
+    t = jnp.clip(jnp.sum((p - a) * d, axis=-1) / (jnp.sum(d * d, axis=-1) + 1e-12), 0.0, 1.0)
+    return safe_norm(p - a - t[..., None] * d)
+
+
+def capsule_distance(c1: Any, h1: Any, l1: Any, c2: Any, h2: Any, l2: Any) -> Any:
+    """Distance between the axes of two capsules (broadcast shapes ``(...)``).
+
+    Centres ``c (..., 2)`` m, headings ``h`` rad, half axis lengths ``l`` m. Exact when
+    the axes do not cross (the closest pair then involves an axis end point); crossing
+    axes give at most the shorter half axis, i.e. still a deep overlap.
+    """
+    d1 = jnp.stack([jnp.cos(h1), jnp.sin(h1)], axis=-1) * jnp.asarray(l1)[..., None]
+    d2 = jnp.stack([jnp.cos(h2), jnp.sin(h2)], axis=-1) * jnp.asarray(l2)[..., None]
+    a1, b1, a2, b2 = c1 - d1, c1 + d1, c2 - d2, c2 + d2
+    return jnp.minimum(jnp.minimum(_point_segment(a1, a2, b2), _point_segment(b1, a2, b2)),
+                       jnp.minimum(_point_segment(a2, a1, b1), _point_segment(b2, a1, b1)))

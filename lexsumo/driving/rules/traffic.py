@@ -1,0 +1,171 @@
+"""Traffic rules for real junctions (the ``traffic`` rulebook, docs/RULES.md).
+
+Same contract and properties as the paper's rules (``driving.py``): each factory
+returns ``fn(states (K, 4), times (K,), scene) -> violation >= 0``, a sum of one-sided
+squared gaps ``max(0, g)^2`` that is exactly 0 where the rule holds and has a non-zero
+gradient wherever ``g > 0``. Scene inputs: ``stop_*`` (traffic lights), ``zone_*``
+(right of way), lanes (speeds, directions) and agents. Local frame, m, s, rad.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax.numpy as jnp
+
+from lexsumo.core.rulebook import register_rule
+from lexsumo.driving.rules.driving import RuleFn, _positive
+from lexsumo.driving.rules.geometry import (
+    BIG,
+    _point_segment,
+    agent_positions,
+    capsule_layout,
+    lane_frame,
+)
+from lexsumo.driving.scene import KIND_VEHICLE
+
+
+def _front(states: Any, ego_length: float) -> Any:
+    """Front-bumper centres ``(K, 2)`` of the ego at ``states (K, 4)``."""
+    d = jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], axis=-1)
+    return states[:, :2] + 0.5 * ego_length * d
+
+
+def traffic_light(ego_length: float = 4.5, depth: float = 30.0, lat_margin: float = 0.25
+                  ) -> RuleFn:
+    """Do not cross an active stop line (red, or yellow while a stop is possible).
+
+    ``Σ_k Σ_s active_s · [|lat| <= hw_s + lat_margin, along < depth] · max(0, along)^2``
+    (m²) with ``(along, lat)`` the ego's front bumper in stop line s's frame (``along``
+    positive past the line in the approach's travel direction). Every lane of the
+    approach has its own line, so a red light cannot be run from an adjacent lane.
+    """
+    _positive("depth", depth)
+    _positive("lat_margin", lat_margin, True)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        f = _front(states, ego_length)  # (K, 2)
+        d = jnp.stack([jnp.cos(scene.stop_heading), jnp.sin(scene.stop_heading)], -1)  # (S, 2)
+        q = f[:, None, :] - scene.stop_xy[None]  # (K, S, 2)
+        along = jnp.sum(q * d[None], axis=-1)
+        lat = q[..., 1] * d[None, :, 0] - q[..., 0] * d[None, :, 1]
+        gate = (jnp.abs(lat) <= scene.stop_half_width[None] + lat_margin) & (along < depth)
+        g = jnp.maximum(0.0, along)
+        return jnp.sum(jnp.where(gate & (scene.stop_active[None] > 0.5), g * g, 0.0))
+
+    return fn
+
+
+def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
+    """Do not be in a conflict zone while a foe with priority is predicted in it.
+
+    ``Σ_k Σ_z [t0_z <= t_k <= t1_z] · max(0, r_z + w/2 - d_kz)^2`` (m²): ``d`` the
+    distance of zone z's centre to the ego's capsule axis. Zones come from SUMO's link
+    foes (vehicles on prioritised foe links, pedestrians on crossings; sumo/perceive).
+    """
+    half, r_e = capsule_layout(ego_length, ego_width)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        d = jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], -1) * half  # (K, 2)
+        a, b = states[:, None, :2] - d[:, None], states[:, None, :2] + d[:, None]
+        dist = _point_segment(scene.zone_xy[None], a, b)  # (K, Z)
+        pen = jnp.maximum(0.0, scene.zone_radius[None] + r_e - dist)
+        on = ((times[:, None] >= scene.zone_t0[None]) & (times[:, None] <= scene.zone_t1[None])
+              & scene.zone_mask[None])
+        return jnp.sum(jnp.where(on, pen * pen, 0.0))
+
+    return fn
+
+
+def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.3,
+                  ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
+    """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor.
+
+    ``Σ_k Σ_a [ahead, |lat| < (w_e + w_a)/2 + corridor] · max(0, d_min + τ v_k - gap)^2``
+    (m²), ``gap`` = longitudinal distance in the ego's heading frame minus both half
+    lengths. Constant-velocity agents as in ``avoid_collision``.
+    """
+    _positive("headway", headway, True)
+    _positive("d_min", d_min, True)
+    _positive("corridor", corridor, True)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        a_xy = agent_positions(scene, times)  # (K, A, 2)
+        c, s = jnp.cos(states[:, 2])[:, None], jnp.sin(states[:, 2])[:, None]
+        q = a_xy - states[:, None, :2]
+        along = c * q[..., 0] + s * q[..., 1]
+        lat = -s * q[..., 0] + c * q[..., 1]
+        gap = along - 0.5 * ego_length - 0.5 * scene.agent_length[None]
+        inside = (jnp.abs(lat) < 0.5 * (ego_width + scene.agent_width[None]) + corridor) & (
+            along > 0.0)
+        sel = inside & scene.agent_mask[None] & (scene.agent_kind == KIND_VEHICLE)[None]
+        g = jnp.maximum(0.0, d_min + headway * states[:, 3:4] - gap)
+        return jnp.sum(jnp.where(sel, g * g, 0.0))
+
+    return fn
+
+
+def _yaw_rate(states: Any, times: Any) -> Any:
+    """Yaw rate ``(K,)`` rad/s by finite differences from the t = 0 state (yaw 0)."""
+    yaw = jnp.concatenate([jnp.zeros(1), states[:, 2]])
+    t = jnp.concatenate([jnp.zeros(1), times])
+    return jnp.diff(yaw) / jnp.maximum(jnp.diff(t), 1e-6)
+
+
+def curve_speed(a_lat_max: float = 3.0) -> RuleFn:
+    """Lateral acceleration ``v²κ = v·ψ'`` within ``a_lat_max`` m/s² on every curve.
+
+    ``Σ_k max(0, |v_k ψ'_k| - a_lat_max)^2`` ((m/s²)²), ψ' by finite differences.
+    """
+    a_max = _positive("a_lat_max", a_lat_max)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        a_lat = states[:, 3] * _yaw_rate(states, times)
+        g = jnp.maximum(0.0, jnp.abs(a_lat) - a_max)
+        return jnp.sum(g * g)
+
+    return fn
+
+
+def progress_rate(margin: float = 1.0) -> RuleFn:
+    """Progress as a rate: move along the route at the lane's desired speed.
+
+    ``Σ_k max(0, v_des - margin - v_k cos(ψ_k - θ_k))^2`` ((m/s)²): ``θ`` the direction
+    and ``v_des`` the speed (the route's anticipatory limit) of the nearest lane matching
+    the route. Zero while driving within ``margin`` m/s below the desired speed, so a
+    step can satisfy every rule; 0 without any route lane.
+    """
+    margin = _positive("margin", margin, True)
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        dist, _, theta, _ = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)
+        ok = scene.lane_mask & (scene.lane_ok > 0.5)
+        dist = jnp.where(ok[None], dist, BIG)
+        one = jnp.arange(dist.shape[1])[None] == jnp.argmin(dist, axis=1)[:, None]  # (K, L)
+        th = jnp.sum(jnp.where(one, theta, 0.0), axis=1)
+        v_des = jnp.sum(jnp.where(one, scene.lane_speed[None], 0.0), axis=1)
+        v_des = jnp.where(jnp.any(ok), v_des, 0.0)
+        g = jnp.maximum(0.0, v_des - margin - states[:, 3] * jnp.cos(states[:, 2] - th))
+        return jnp.sum(g * g)
+
+    return fn
+
+
+#: the traffic rulebook (docs/RULES.md), most important first: rule tables
+TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
+    {"name": "avoid_collision", "footprint": "capsule", "lane_type": True},
+    {"name": "drivable_area"},
+    {"name": "traffic_light"},
+    {"name": "right_of_way"},
+    {"name": "safe_distance"},
+    {"name": "speed_limit"},
+    {"name": "curve_speed"},
+    {"name": "lane_centering", "lanes": "ok"},
+    {"name": "progress_rate"},
+)
+TRAFFIC_RULES = tuple(r["name"] for r in TRAFFIC_RULEBOOK)
+
+for _name, _factory in (("traffic_light", traffic_light),
+                        ("right_of_way", right_of_way), ("safe_distance", safe_distance),
+                        ("curve_speed", curve_speed), ("progress_rate", progress_rate)):
+    register_rule(_name, _factory, replace=True)

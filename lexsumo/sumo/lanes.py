@@ -1,0 +1,176 @@
+"""SUMO's lane graph for the traffic rules: drivable lanes, stop lines, conflict zones,
+pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the ego frame.
+
+* ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is drivable
+  if the route continues from it, or if it can still be driven for ``CHANGE_RESERVE``
+  m before a lane change is needed.
+* ``stop_line_rows``: every lane of the approach to the next traffic light gets a stop
+  line at its end with the state of its link towards the route (any red link when the
+  route does not continue from it); active on red, or on yellow while a stop at
+  ``COMFORT_DECEL`` is still possible.
+* ``yield_zones``: the ego's next links (``vehicle.getNextLinks``) without priority:
+  each foe internal lane (``lane.getInternalFoes``) with a vehicle approaching on it or
+  its incoming lane gives a zone at the crossing point over the foe's predicted time
+  in it; pedestrians on a crossing of the route close it for the whole horizon.
+* ``person_on_road``: 1 on a crossing or a vehicle lane, 0 on a sidewalk /
+  walking area, -1 when the person stands off its SUMO lane (a scripted jaywalker).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from lexsumo.sumo.network import NetworkGeometry, project
+
+CHANGE_RESERVE = 80.0  # m of a non-continuing lane that may still be used (overtaking)
+COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
+ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
+CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
+RED = ("r", "u")
+
+
+def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, bool]:
+    """Lane id -> drivable, for the lanes of the ego's current edge (getBestLanes)."""
+    try:
+        best = sumo.vehicle.getBestLanes(ego_id)
+        pos = float(sumo.vehicle.getLanePosition(ego_id))
+    except Exception:  # noqa: BLE001 - off the road network (e.g. oncoming lane)
+        return {}
+    return {b[0]: bool(b[4]) or float(b[1]) - pos > CHANGE_RESERVE for b in best}
+
+
+def _link_state(links: list, state: str, lane: str, to_edge: str | None) -> str:
+    """The signal of ``lane`` towards ``to_edge`` (any red link when none goes there)."""
+    own = [state[i].lower() for i, ls in enumerate(links) for (a, b, _v) in ls
+           if a == lane and i < len(state)]
+    towards = [state[i].lower() for i, ls in enumerate(links) for (a, b, _v) in ls
+               if a == lane and i < len(state) and b.rsplit("_", 1)[0] == to_edge]
+    pick = towards or own
+    if any(s in RED for s in pick):
+        return "r"
+    return "y" if "y" in pick else (pick[0] if pick else "g")
+
+
+def stop_line_rows(sumo: Any, net: NetworkGeometry, ego_id: str, route_edges: list[str],
+                   v: float, radius: float, cache: dict) -> list[dict]:
+    """World-frame stop lines (``xy``, ``heading``, ``half_width``, ``active``) of every
+    lane of the approach to each traffic light within ``radius`` m (``cache``: tls id ->
+    controlled links)."""
+    try:
+        tls = sumo.vehicle.getNextTLS(ego_id)
+    except Exception:  # noqa: BLE001
+        return []
+    out = []
+    for tid, link, dist, _st in tls:
+        if dist > radius or dist < 0:
+            continue
+        links = cache.get(tid)
+        if links is None:
+            links = cache[tid] = [list(x) for x in sumo.trafficlight.getControlledLinks(tid)]
+        state = sumo.trafficlight.getRedYellowGreenState(tid)
+        if link >= len(links) or not links[link]:
+            continue
+        approach = links[link][0][0].rsplit("_", 1)[0]
+        nxt = None
+        if approach in route_edges:
+            i = route_edges.index(approach)
+            nxt = route_edges[i + 1] if i + 1 < len(route_edges) else None
+        for k in net.edge_lanes.get(approach, []):
+            lane = net.lanes[k]
+            s = _link_state(links, state, lane.id, nxt)
+            active = s in RED or (s == "y" and dist > v * v / (2 * COMFORT_DECEL))
+            a, b = lane.shape[-2], lane.shape[-1]
+            out.append({"xy": b.copy(), "heading": math.atan2(b[1] - a[1], b[0] - a[0]),
+                        "half_width": 0.5 * lane.width, "active": float(active)})
+    return out
+
+
+def _crossing(p: np.ndarray, q: np.ndarray) -> np.ndarray | None:
+    """First intersection point of polylines ``p (n, 2)`` and ``q (m, 2)``, else None."""
+    for i in range(len(p) - 1):
+        a, r = p[i], p[i + 1] - p[i]
+        for j in range(len(q) - 1):
+            c, s = q[j], q[j + 1] - q[j]
+            den = r[0] * s[1] - r[1] * s[0]
+            if abs(den) < 1e-9:
+                continue
+            d = c - a
+            t = (d[0] * s[1] - d[1] * s[0]) / den
+            u = (d[0] * r[1] - d[1] * r[0]) / den
+            if 0.0 <= t <= 1.0 and 0.0 <= u <= 1.0:
+                return a + t * r
+    return None
+
+
+def yield_zones(sumo: Any, net: NetworkGeometry, ego_id: str, vehicles: dict[str, tuple],
+                radius: float, cache: dict) -> list[dict]:
+    """World-frame zones (``xy``, ``radius``, ``t0``, ``t1`` s) the ego must keep out of.
+
+    ``vehicles``: id -> (lane id, x, y, speed m/s, length m) of the perceived vehicles."""
+    try:
+        links = sumo.vehicle.getNextLinks(ego_id)
+    except Exception:  # noqa: BLE001
+        return []
+    out: list[dict] = []
+    dist = 0.0
+    for lk in links[:2]:
+        via, prio = lk[4], bool(lk[1])
+        dist += float(lk[7]) if len(lk) > 7 else 0.0
+        if prio or not via or via not in net.lane_index or dist > radius:
+            continue
+        foes = cache.get(via)
+        if foes is None:
+            foes = cache[via] = [f for f in sumo.lane.getInternalFoes(via) if f in net.lane_index]
+        mine = net.lanes[net.lane_index[via]].shape
+        for f in foes:
+            fl = net.lanes[net.lane_index[f]]
+            pt = _crossing(mine, fl.shape)
+            pt = fl.shape[-1] if pt is None else pt
+            feeders = net.via_from.get(f, ())
+            for _vid, (lane, x, y, v, ln) in vehicles.items():
+                if lane != f and lane not in feeders:
+                    continue
+                d = float(np.hypot(x - pt[0], y - pt[1]))
+                vv = max(v, 0.1)
+                if v < 0.5 and lane != f:
+                    continue  # waiting before its stop line: not predicted to enter
+                t0 = max(0.0, (d - ZONE_RADIUS - 0.5 * ln) / vv - CLEAR_TIME)
+                t1 = (d + ZONE_RADIUS + 0.5 * ln) / vv
+                out.append({"xy": pt, "radius": ZONE_RADIUS, "t0": t0, "t1": t1})
+    return out
+
+
+def crossing_zones(net: NetworkGeometry, route_xy: np.ndarray, persons: dict[str, str]
+                   ) -> list[dict]:
+    """Zones where the route crosses a crossing with a person on it (``persons``: id ->
+    lane id), closed over the whole horizon."""
+    out = []
+    for lane in set(persons.values()):
+        c = net.crossings.get(lane)
+        if c is None:
+            continue
+        shape, width = c
+        pt = _crossing(route_xy, shape)
+        if pt is not None:
+            out.append({"xy": pt, "radius": 0.5 * width + 0.5, "t0": 0.0, "t1": 1e9})
+    return out
+
+
+def person_on_road(net: NetworkGeometry, lane_id: str, xy: np.ndarray) -> float:
+    """1 crossing / vehicle lane, 0 sidewalk or walking area, -1 off its lane."""
+    func = net.lane_function.get(lane_id)
+    if func == "crossing":
+        return 1.0
+    if func == "walkingarea":
+        return 0.0
+    k = net.lane_index.get(lane_id)
+    if k is None:
+        return -1.0
+    lane = net.lanes[k]
+    _, lat = project(lane.shape, lane.s, xy)
+    if abs(lat) > 0.5 * lane.width + 0.3:
+        return -1.0  # moved off its lane (scripted jaywalker): decide by distance
+    return 0.0 if lane.allowed <= {"pedestrian"} else 1.0

@@ -1,0 +1,126 @@
+"""The traffic rulebook's rules on hand-built scenes (local frame, ego 4.5 x 1.8 m)."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from lexsumo.core.rulebook import get_rule
+from lexsumo.driving.planner_config import RULEBOOKS, PlannerConfig
+from lexsumo.driving.rules.driving import PAPER_RULES
+from lexsumo.driving.scene import KIND_PEDESTRIAN, KIND_VEHICLE, make_scene
+
+jax.config.update("jax_enable_x64", True)
+
+LANE_W = 3.2
+
+
+def _lanes(n: int = 2, ok=None, speed: float = 13.89) -> list[dict]:
+    ok = ok if ok is not None else [True] * n
+    return [{"xy": [[-20.0, i * LANE_W], [80.0, i * LANE_W]], "width": LANE_W, "ok": ok[i],
+             "speed": speed} for i in range(n)]
+
+
+def _straight(v: float, y: float = 0.0, k: int = 15, dt: float = 0.1) -> tuple:
+    t = np.arange(1, k + 1) * dt
+    st = np.stack([v * t, np.full(k, y), np.zeros(k), np.full(k, v)], axis=1)
+    return jnp.asarray(st), jnp.asarray(t)
+
+
+def _rule(name: str, **kw):
+    return get_rule(name, **kw).fn
+
+
+def test_presets_and_backwards_compatibility():
+    assert [r["name"] for r in PlannerConfig().rule_specs] == list(PAPER_RULES)
+    assert PlannerConfig().rulebook == "paper"
+    cfg = PlannerConfig(rulebook="traffic")
+    assert cfg.rule_specs == RULEBOOKS["traffic"]
+    explicit = PlannerConfig(rules=[{"name": "progress"}])
+    assert explicit.rulebook == "custom" and len(explicit.rules) == 1
+    with pytest.raises(ValueError, match="planner.rulebook"):
+        PlannerConfig(rulebook="nope")
+
+
+def test_red_light_on_adjacent_lane_is_a_violation_green_is_not():
+    # two-lane approach, stop lines 10 m ahead on both lanes; ego in the left lane
+    stops = [{"xy": (10.0, i * LANE_W), "heading": 0.0, "half_width": LANE_W / 2,
+              "active": 1.0} for i in range(2)]
+    fn = _rule("traffic_light")
+    scene = make_scene(_lanes(), [], (60, 0), 10.0, stops=stops)
+    st, t = _straight(10.0, y=LANE_W)  # front crosses x = 10 at ~0.8 s
+    assert float(fn(st, t, scene)) > 0.0
+    st_stop, _ = _straight(0.0, y=LANE_W)
+    assert float(fn(st_stop, t, scene)) == 0.0
+    green = make_scene(_lanes(), [], (60, 0), 10.0,
+                       stops=[dict(s, active=0.0) for s in stops])
+    assert float(fn(st, t, green)) == 0.0
+    g = jax.grad(lambda s: fn(s, t, scene))(st)
+    assert float(jnp.abs(g).sum()) > 0.0
+
+
+def test_bus_in_next_lane_and_min_gap_queue_do_not_violate_collision():
+    coll = _rule("avoid_collision", footprint="capsule", lane_type=True)
+    bus = {"xy": (0.0, LANE_W), "vel": (0.0, 0.0), "heading": 0.0, "length": 12.5,
+           "width": 2.4, "mass": 12000.0, "kind": KIND_VEHICLE}
+    # queue: leader 4.5 m car, 1.0 m (SUMO minGap) ahead of the ego's front bumper
+    lead = {"xy": (2.25 + 1.0 + 2.25, 0.0), "vel": (0.0, 0.0), "heading": 0.0,
+            "length": 4.5, "width": 1.8, "mass": 1500.0, "kind": KIND_VEHICLE}
+    st, t = _straight(0.0)
+    for agent in (bus, lead):
+        scene = make_scene(_lanes(), [agent], (60, 0), 0.0)
+        assert float(coll(st, t, scene)) == 0.0
+        # the paper's discs do flag the bus in the next lane
+    paper = _rule("avoid_collision")
+    assert float(paper(st, t, make_scene(_lanes(), [bus], (60, 0), 0.0))) > 0.0
+    # an actual overlap still is one
+    hit = make_scene(_lanes(), [dict(lead, xy=(4.0, 0.0))], (60, 0), 0.0)
+    assert float(coll(st, t, hit)) > 0.0
+
+
+def test_sidewalk_pedestrian_gets_no_on_road_distance():
+    coll = _rule("avoid_collision", footprint="capsule", lane_type=True)
+    # person on the inner half of a 2 m sidewalk: 1.6 + 0.5 m from the lane centre
+    ped = {"xy": (5.0, -2.1), "vel": (0.0, 0.0), "length": 0.5, "width": 0.5,
+           "mass": 75.0, "kind": KIND_PEDESTRIAN, "on_road": 0.0}
+    st, t = _straight(8.0)
+    assert float(coll(st, t, make_scene(_lanes(), [ped], (60, 0), 8.0))) == 0.0
+    unknown = dict(ped, on_road=-1.0)  # distance band (paper): 2 m safety applies
+    assert float(coll(st, t, make_scene(_lanes(), [unknown], (60, 0), 8.0))) > 0.0
+
+
+def test_progress_rate_is_zero_at_the_desired_speed():
+    fn = _rule("progress_rate")
+    scene = make_scene(_lanes(speed=13.0), [], (60, 0), 13.0)
+    st, t = _straight(13.0)
+    assert float(fn(st, t, scene)) == 0.0
+    slow, _ = _straight(5.0)
+    assert float(fn(slow, t, scene)) > 0.0
+
+
+def test_safe_distance_curve_speed_right_of_way():
+    lead = {"xy": (12.0, 0.0), "vel": (10.0, 0.0), "heading": 0.0, "length": 4.5,
+            "width": 1.8, "mass": 1500.0, "kind": KIND_VEHICLE}
+    scene = make_scene(_lanes(), [lead], (60, 0), 10.0)
+    st, t = _straight(10.0)
+    sd = _rule("safe_distance")
+    assert float(sd(st, t, scene)) > 0.0  # gap 7.5 m < 1 + 10 m
+    far = make_scene(_lanes(), [dict(lead, xy=(20.0, 0.0))], (60, 0), 10.0)
+    assert float(sd(st, t, far)) == 0.0
+    # curve: R = 20 m at 10 m/s -> 5 m/s² > 3
+    k = 15
+    tt = np.arange(1, k + 1) * 0.1
+    yaw = 10.0 / 20.0 * tt
+    curve = jnp.asarray(np.stack([20 * np.sin(yaw), 20 * (1 - np.cos(yaw)), yaw,
+                                  np.full(k, 10.0)], axis=1))
+    cs = _rule("curve_speed")
+    assert float(cs(curve, jnp.asarray(tt), scene)) > 0.0
+    assert float(cs(st, t, scene)) == 0.0
+    zone = make_scene(_lanes(), [], (60, 0), 10.0,
+                      zones=[{"xy": (8.0, 0.0), "radius": 2.0, "t0": 0.0, "t1": 5.0}])
+    row = _rule("right_of_way")
+    assert float(row(st, t, zone)) > 0.0
+    stop, _ = _straight(0.0)
+    assert float(row(stop, t, zone)) == 0.0
