@@ -1,0 +1,90 @@
+"""Perception on a real SUMO scene (the game's ``cross`` junction): stop lines on every
+approach lane, drivable lanes from SUMO's lane graph, the traffic rules on them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+libsumo = pytest.importorskip("libsumo")
+
+import jax.numpy as jnp  # noqa: E402
+
+import lexsumo.driving.rules  # noqa: E402,F401  (registers the rules)
+from lexsumo.core.rulebook import get_rule  # noqa: E402
+from lexsumo.driving.scene import EgoState  # noqa: E402
+from lexsumo.sumo.convert import centre_from_front, yaw_from_angle  # noqa: E402
+from lexsumo.sumo.network import load_network  # noqa: E402
+from lexsumo.sumo.perceive import Perception  # noqa: E402
+from lexsumo.sumo.route import RoutePath  # noqa: E402
+
+GAME = Path(libsumo.__file__).parents[1] / "sumo" / "tools" / "game" / "cross"
+
+
+@pytest.fixture(scope="module")
+def red_approach():
+    """A vehicle within 60 m of a red light on cross (SUMO drives everything)."""
+    if not (GAME / "cross.net.xml").is_file():
+        pytest.skip("SUMO game scenarios not installed")
+    libsumo.start(["sumo", "-n", str(GAME / "cross.net.xml"), "-r", str(GAME / "cross.rou.xml"),
+                   "-a", str(GAME / "cross.tls.add.xml"), "--no-step-log", "--no-warnings"])
+    try:
+        for _ in range(3000):
+            libsumo.simulationStep()
+            for v in libsumo.vehicle.getIDList():
+                tls = libsumo.vehicle.getNextTLS(v)
+                lane = libsumo.vehicle.getLaneID(v)
+                if (tls and tls[0][3] in "rR" and 15 < tls[0][2] < 50 and lane
+                        and not lane.startswith(":")):
+                    yield v
+                    return
+        pytest.skip("no vehicle before a red light")
+    finally:
+        libsumo.close()
+
+
+def _perception(v: str) -> tuple[Perception, EgoState]:
+    net = load_network(GAME / "cross.net.xml")
+    edges = list(libsumo.vehicle.getRoute(v))[libsumo.vehicle.getRouteIndex(v):]
+    route = RoutePath(net, edges, libsumo.vehicle.getLaneIndex(v))
+    px, py = libsumo.vehicle.getPosition(v)
+    yaw = yaw_from_angle(libsumo.vehicle.getAngle(v))
+    x, y = centre_from_front(px, py, yaw, libsumo.vehicle.getLength(v))
+    route.project(np.array([x, y]), window=1e9)
+    per = Perception(libsumo, net, v, route)
+    per.subscribe()
+    libsumo.simulationStep()  # fill the context subscriptions
+    return per, EgoState(x, y, yaw, 0.0)
+
+
+def test_red_light_binds_every_approach_lane_and_lane_ok(red_approach):
+    v = red_approach
+    per, ego = _perception(v)
+    if libsumo.vehicle.getNextTLS(v)[0][3] not in "rR":
+        pytest.skip("the light changed")
+    scene = per.perceive(ego, libsumo.simulation.getTime()).scene
+    edge = libsumo.vehicle.getRoadID(v)
+    n_lanes = libsumo.edge.getLaneNumber(edge)
+    assert int((scene.stop_active > 0.5).sum()) >= 1
+    rule = get_rule("traffic_light").fn
+    t = jnp.arange(1, 16) * 0.1
+    # drive 60 m straight along each stop line's lane: crossing on red violates
+    for s in range(n_lanes):
+        if scene.stop_active[s] < 0.5:
+            continue
+        h = float(scene.stop_heading[s])
+        c = np.asarray(scene.stop_xy[s]) - 15.0 * np.array([np.cos(h), np.sin(h)])
+        d = 20.0 * np.array([np.cos(h), np.sin(h)])
+        st = jnp.asarray([[*(c + d * k / 15), h, 20.0] for k in range(1, 16)])
+        assert float(rule(st, t, scene)) > 0.0
+    # lane_ok: a lane of the current edge is drivable only if SUMO says the route
+    # continues from it, or it can still be driven for the lane-change reserve
+    best = {b[0]: b for b in libsumo.vehicle.getBestLanes(v)}
+    pos = libsumo.vehicle.getLanePosition(v)
+    ids = per._lane_cache["ids"]
+    for row, lid in enumerate(ids):
+        if lid in best:
+            expect = bool(best[lid][4]) or best[lid][1] - pos > 80.0
+            assert bool(scene.lane_ok[row] > 0.5) == expect, lid
