@@ -138,9 +138,12 @@ def iter_ray(tasks: list[BatchTask], runs_dir: Path, address: str | None,
     the same reason as :func:`iter_local`; a task whose worker dies is retried once.
 
     ``address`` ``HOST:PORT`` connects to a running cluster; ``None`` starts a local
-    instance (``workers`` CPUs). Result files travel back through the object store, so
-    the driver's ``runs_dir`` need not be visible to the cluster's nodes; the scenario
-    files (and networks) must exist at the same paths on every node.
+    instance (``workers`` CPUs). The driver's tasks end with it: on any exit of this
+    generator (done, error, Ctrl-C) unfinished tasks are cancelled with ``force=True``
+    (their worker processes killed), a Ray started here is shut down, and an ``atexit``
+    hook shuts Ray down if the interpreter exits first. Result files travel back through
+    the object store, so the driver's ``runs_dir`` need not be visible to the cluster's
+    nodes; the scenario files (and networks) must exist at the same paths on every node.
     """
     if not tasks:
         return
@@ -164,6 +167,9 @@ def iter_ray(tasks: list[BatchTask], runs_dir: Path, address: str | None,
             raise ValueError(f"--address {address}: cannot connect to a Ray cluster ({exc})"
                              ) from None
         started = True
+        import atexit
+
+        atexit.register(ray.shutdown)  # the job (and its workers) end with the driver
     env = {k: os.environ.get(k, v) for k, v in WORKER_ENV.items()}
     remote = ray.remote(num_cpus=1, max_retries=1, max_calls=1 if isolate else 0)(
         _ray_execute).options(

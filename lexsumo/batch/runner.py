@@ -33,13 +33,16 @@ from pathlib import Path
 from typing import Any
 
 from lexsumo.batch import backends
+from lexsumo.batch.lock import batch_lock
 from lexsumo.batch.spec import BatchSpec, BatchTask, load_spec
 from lexsumo.batch.worker import TMP_PREFIX, batch_versions, load_runner, read_status
+from lexsumo.run.paths import check_out_dir
 from lexsumo.run.records import read_run_json, write_json_atomic
 
 __all__ = ["BatchResult", "run_batch", "plan_batch", "RUNS"]
 
 RUNS = "runs"
+MANIFEST_EVERY_S = 1.0  # batch.json is rewritten at most this often while runs finish
 
 
 @dataclass
@@ -78,8 +81,11 @@ def plan_batch(spec: BatchSpec, out_dir: Path, resume: bool, retry_failed: bool 
     runs_dir = out_dir / RUNS
     existing = [p for p in runs_dir.iterdir() if p.is_dir()] if runs_dir.is_dir() else []
     if existing and not resume:
+        tmp = sum(p.name.startswith(TMP_PREFIX) for p in existing)
+        note = (f", {tmp} of them unfinished {TMP_PREFIX}* leftovers of an interrupted batch"
+                if tmp else "")
         raise ValueError(
-            f"{out_dir}: already holds a batch ({len(existing)} run directories); "
+            f"{out_dir}: already holds a batch ({len(existing)} run directories{note}); "
             "pass --resume to continue it or choose another --out"
         )
     runs_dir.mkdir(parents=True, exist_ok=True)
@@ -99,16 +105,22 @@ def plan_batch(spec: BatchSpec, out_dir: Path, resume: bool, retry_failed: bool 
     return todo, done
 
 
-def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any]) -> None:
+def _write_manifest(out_dir: Path, spec: BatchSpec, info: dict[str, Any],
+                    statuses: dict[str, str] | None = None) -> None:
+    """``batch.json``: every planned run with its status (``pending`` until it finished).
+
+    ``statuses``: known statuses by run id (else read from the run directories)."""
     path = out_dir / "batch.json"
     old = read_run_json(path)
     runs_dir = out_dir / RUNS
     runs = []
     for t in spec.runs:
+        status = (statuses or {}).get(t.run_id) if statuses is not None else None
+        if statuses is None:
+            status = read_status(runs_dir / t.run_id)
         runs.append({"run_id": t.run_id, "scenario": t.scenario, "scenario_file": t.scenario_file,
                      "method": t.method, "seed": t.seed, "params": t.params,
-                     "overrides": t.overrides, "status": read_status(runs_dir / t.run_id)
-                     or "pending"})
+                     "overrides": t.overrides, "status": status or "pending"})
     counts: dict[str, int] = {}
     for r in runs:
         counts[r["status"]] = counts.get(r["status"], 0) + 1
@@ -159,13 +171,24 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
         spec = dataclasses.replace(
             spec, runner=runner, runs=tuple(dataclasses.replace(t, runner=runner)
                                             for t in spec.runs))
-    out = Path(out_dir)
+    out = check_out_dir(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    with batch_lock(out):
+        return _run_locked(spec, out, workers, backend, address, resume, progress,
+                           retry_failed, isolate)
+
+
+def _run_locked(spec: BatchSpec, out: Path, workers: int | None, backend: str,
+                address: str | None, resume: bool, progress: bool, retry_failed: bool,
+                isolate: bool) -> BatchResult:
+    """``run_batch`` while holding ``out/.lock``; batch.json follows each finished run."""
     todo, done = plan_batch(spec, out, resume, retry_failed)
     n_workers = int(workers) if workers else (os.cpu_count() or 1)
     info = {"backend": backend, "workers": n_workers, "address": address}
-    _write_manifest(out, spec, info)
+    statuses = {t.run_id: s for t in done if (s := read_status(out / RUNS / t.run_id))}
+    _write_manifest(out, spec, info, statuses)
     res = BatchResult(out, len(spec.runs), skipped=len(done))
-    t0 = time.perf_counter()
+    t0 = last = time.perf_counter()
     bar = _progress_bar(len(spec.runs), len(done), progress)
     try:
         if backend == "local":
@@ -174,10 +197,14 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
             outcomes = backends.iter_ray(todo, out / RUNS, address, workers, isolate)
         for o in outcomes:
             res.outcomes.append(o)
+            statuses[o["run_id"]] = o["status"]
             if o["status"] == "ok":
                 res.ok += 1
             else:
                 res.failed += 1
+            if time.perf_counter() - last >= MANIFEST_EVERY_S:
+                _write_manifest(out, spec, info, statuses)
+                last = time.perf_counter()
             if bar is not None:
                 bar.set_postfix(ok=res.ok, failed=res.failed, refresh=False)
                 bar.update(1)
@@ -185,7 +212,7 @@ def run_batch(spec: BatchSpec | str | Path, out_dir: str | Path, *, workers: int
         if bar is not None:
             bar.close()
         res.wall_s = time.perf_counter() - t0
-        _write_manifest(out, spec, {**info, "last_wall_s": round(res.wall_s, 2)})
+        _write_manifest(out, spec, {**info, "last_wall_s": round(res.wall_s, 2)}, statuses)
     return res
 
 

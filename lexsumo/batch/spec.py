@@ -8,12 +8,17 @@ A spec (``lexsumo batch SPEC.toml``)::
     seeds = [0, 1, 2]
     duration = 3.0                       # optional: overrides scenario.duration for every run
     runner = "lexsumo.run.api:run_scenario"  # optional: the run function, "module:function"
+    allow_runner = true                  # required with a runner other than the default
 
     [overrides]                          # optional: dotted scenario keys applied to every run
     "planner.starts" = 4
 
     [grid]                               # optional: dotted keys -> lists (cartesian product)
     "planner.starts" = [4, 8]
+
+A ``runner`` other than the default runs arbitrary code, so it needs ``allow_runner =
+true`` in the spec (or ``lexsumo batch --allow-runner``); its module is imported at load.
+Seeds are integers in SUMO's range ``[0, 2**31)``.
 
 Every run's scenario is loaded and its overrides, grid values and planner settings
 (for every method) validated here, before any run starts.
@@ -46,7 +51,8 @@ __all__ = ["METHODS", "DEFAULT_RUNNER", "BatchTask", "BatchSpec", "load_spec", "
 #: the run methods ``lexsumo.run.api.run_scenario`` accepts (planner solvers + SUMO's own driver)
 METHODS = (*_PLANNER_METHODS, SUMO_METHOD)
 DEFAULT_RUNNER = "lexsumo.run.api:run_scenario"
-VALID_KEYS = ("name", "scenarios", "methods", "seeds", "duration", "runner", "overrides", "grid")
+VALID_KEYS = ("name", "scenarios", "methods", "seeds", "duration", "runner", "allow_runner",
+              "overrides", "grid")
 _SAFE = re.compile(r"[^A-Za-z0-9_.-]+")
 
 
@@ -113,16 +119,20 @@ def _flatten(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def load_spec(path: str | Path) -> BatchSpec:
-    """Read and validate a spec file; see the module docstring for the format."""
+def load_spec(path: str | Path, allow_runner: bool = False) -> BatchSpec:
+    """Read and validate a spec file; see the module docstring for the format.
+
+    ``allow_runner``: accept a custom ``runner`` without ``allow_runner = true``."""
     p = Path(path)
     if not p.is_file():
         raise ValueError(f"{p}: batch spec file not found")
     try:
         raw = tomllib.loads(p.read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"{p}: malformed TOML: {exc}") from None
-    return parse_spec(raw, p)
+        raise ValueError(f"{p}: malformed TOML: {str(exc).splitlines()[0]}") from None
+    except RecursionError:
+        raise ValueError(f"{p}: malformed TOML: nested too deeply") from None
+    return parse_spec(raw, p, allow_runner)
 
 
 def _str_list(raw: dict[str, Any], key: str, where: Path) -> list[str]:
@@ -148,8 +158,9 @@ def _seeds(raw: dict[str, Any], where: Path) -> list[int]:
             f"{where}: key 'seeds' must be a non-empty list of integers, got {value!r}"
         )
     for i, s in enumerate(value):
-        if isinstance(s, bool) or not isinstance(s, int) or s < 0:
-            raise ValueError(f"{where}: key 'seeds[{i}]' must be an integer >= 0, got {s!r}")
+        if isinstance(s, bool) or not isinstance(s, int) or not 0 <= s < 2**31:
+            raise ValueError(f"{where}: key 'seeds[{i}]' must be an integer in "
+                             f"[0, {2**31 - 1}], got {s!r}")
     if len(set(value)) != len(value):
         raise ValueError(f"{where}: key 'seeds' has duplicates: {value!r}")
     return value
@@ -175,7 +186,29 @@ def _scenario_files(raw: dict[str, Any], where: Path) -> list[tuple[str, Path]]:
     return out
 
 
-def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>") -> BatchSpec:
+def _runner(raw: dict[str, Any], where: Path, allow: bool) -> str:
+    """The spec's run function: the default, or an opted-in importable one."""
+    runner = raw.get("runner", DEFAULT_RUNNER)
+    if not isinstance(runner, str) or ":" not in runner:
+        raise ValueError(f"{where}: key 'runner' must be 'module:function', got {runner!r}")
+    opt_in = raw.get("allow_runner", False)
+    if not isinstance(opt_in, bool):
+        raise ValueError(f"{where}: key 'allow_runner' must be true or false, got {opt_in!r}")
+    if runner != DEFAULT_RUNNER:
+        if not (opt_in or allow):
+            raise ValueError(f"{where}: key 'runner' {runner!r} runs arbitrary code: add "
+                             "allow_runner = true to the spec (or pass --allow-runner)")
+        from lexsumo.batch.worker import load_runner
+
+        try:
+            load_runner(runner)
+        except ValueError as exc:
+            raise ValueError(f"{where}: key 'runner': {exc}") from None
+    return runner
+
+
+def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>",
+               allow_runner: bool = False) -> BatchSpec:
     """Validate a parsed spec table and expand it into runs.
 
     Raises:
@@ -196,9 +229,7 @@ def parse_spec(raw: dict[str, Any], where: str | Path = "<spec>") -> BatchSpec:
     name = raw.get("name", where.stem)
     if not isinstance(name, str) or not name:
         raise ValueError(f"{where}: key 'name' must be a non-empty string, got {name!r}")
-    runner = raw.get("runner", DEFAULT_RUNNER)
-    if not isinstance(runner, str) or ":" not in runner:
-        raise ValueError(f"{where}: key 'runner' must be 'module:function', got {runner!r}")
+    runner = _runner(raw, where, allow_runner)
 
     overrides = raw.get("overrides", {})
     if not isinstance(overrides, dict):

@@ -1,6 +1,12 @@
 """``lexsumo batch SPEC.toml --out DIR [--workers N] [--backend local|ray] [--address HOST:PORT]
 [--resume]``: run a batch spec (see ``lexsumo.batch.spec``) and print a summary.
 
+A run function other than the default (the spec's ``runner`` or ``--runner``) runs
+arbitrary code: it needs ``--allow-runner`` (or ``allow_runner = true`` in the spec).
+One batch per ``--out`` at a time (``DIR/.lock``: pid and host; a dead holder's lock on
+this host is taken over). ``DIR/batch.json`` lists every planned run and its status
+(``pending`` until it finished) and is updated as runs finish.
+
 Exit status: 0 when every run is ok, 1 when some run failed (recorded in its run.json),
 2 for bad input, 130 when interrupted (finished runs are kept; continue with --resume).
 """
@@ -43,6 +49,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "only if the run function is safe to call repeatedly)")
     p.add_argument("--runner", metavar="MODULE:FUNC", default=None,
                    help="run function replacing the spec's (default lexsumo.run.api:run_scenario)")
+    p.add_argument("--allow-runner", action="store_true",
+                   help="allow a run function other than the default (it runs arbitrary code)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=batch_command)
 
@@ -60,7 +68,12 @@ def batch_command(args: argparse.Namespace) -> int:
         raise ValueError("--address: only with --backend ray")
     if args.retry_failed and not args.resume:
         raise ValueError("--retry-failed: only with --resume")
-    spec = load_spec(args.spec)
+    if args.runner and not args.allow_runner:
+        raise ValueError(f"--runner {args.runner}: runs arbitrary code; add --allow-runner")
+    from lexsumo.run.paths import check_out_dir
+
+    check_out_dir(args.out)
+    spec = load_spec(args.spec, allow_runner=args.allow_runner)
     old = signal.signal(signal.SIGTERM, _sigterm)
     try:
         res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,

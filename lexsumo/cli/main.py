@@ -31,13 +31,27 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; bad input (ValueError) is one line on stderr, exit 2."""
+    """Run the command line; bad input (ValueError) is one line on stderr, exit 2.
+
+    ``lexsumo run ... -- SUMO-OPTIONS``: everything after the first ``--`` goes to SUMO.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    extra: list[str] = []
+    if "--" in argv:
+        i = argv.index("--")
+        argv, extra = argv[:i], argv[i + 1:]
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.sumo_args = extra
     try:
+        if extra and args.command != "run":
+            raise ValueError("SUMO options after -- only apply to lexsumo run")
         return int(args.func(args) or 0)
     except (ValueError, FileNotFoundError) as exc:
         print(f"lexsumo {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except RecursionError:
+        print(f"lexsumo {args.command}: error: input nested too deeply", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("lexsumo: interrupted", file=sys.stderr)

@@ -2,6 +2,13 @@
 
     lexsumo run SCENARIO.toml [--method M] [--seed S] [--out DIR] [--gui] [--quiet]
     lexsumo run -c FILE.sumocfg --ego ID|auto [--begin T] [--duration D] [--method M] [--out DIR]
+        [--set planner.starts=2 ...] [-- SUMO options, e.g. --tripinfo-output trip.xml]
+
+SUMO options after ``--`` (and a scenario's ``sumo_args``) go to SUMO; relative output
+paths land in ``--out``, outputs naming a path outside it are refused. ``-c`` runs keep
+the configuration's seed unless ``--seed`` is given; ``--set`` takes ``planner.<key>``,
+``rules``, ``perception.radius`` and ``ego.id`` there. ``--fcd ego`` (default) writes
+the ego's trajectory only (replay: docs/SUMO.md), ``all`` every vehicle, ``none`` none.
 
 Bad input (missing/broken network, unknown ego, malformed TOML, unknown key or rule,
 negative duration, ...) raises ValueError: one line on stderr, exit code 2. A run that
@@ -40,6 +47,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. planner.starts=4 (repeatable)")
     p.add_argument("--gui", action="store_true", help="run sumo-gui (through traci)")
+    p.add_argument("--delay", type=float, default=None, metavar="MS",
+                   help="with --gui: delay per simulation step, ms")
+    p.add_argument("--fcd", choices=("ego", "all", "none"), default="ego",
+                   help="fcd.xml content: the ego only (default), all vehicles, or none")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     p.set_defaults(func=run_command)
 
@@ -58,6 +69,24 @@ def _parse_set(items: list[str]) -> dict[str, Any]:
 
 
 def _check_args(args: argparse.Namespace) -> None:
+    from lexsumo.run.bounds import SEED_MAX
+    from lexsumo.run.paths import check_out_dir
+
+    if args.seed is not None and not 0 <= args.seed < SEED_MAX:
+        raise ValueError(f"--seed must be an integer in [0, {SEED_MAX - 1}], got {args.seed}")
+    if args.out is not None:
+        check_out_dir(args.out)
+    if args.delay is not None:
+        if not args.gui:
+            raise ValueError("--delay: only with --gui")
+        if not (math.isfinite(args.delay) and 0 <= args.delay <= 60_000):
+            raise ValueError(f"--delay must be within [0, 60000] ms, got {args.delay:g}")
+    if args.gui:
+        from lexsumo.sumo.session import check_display
+
+        check_display()
+    if not math.isfinite(args.begin) or args.begin < 0:
+        raise ValueError(f"--begin must be a time >= 0 s, got {args.begin:g}")
     if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
         raise ValueError(f"--duration must be a positive number of seconds, got {args.duration:g}")
     if args.replan_every is not None and args.replan_every < 1:
@@ -77,30 +106,41 @@ def _check_args(args: argparse.Namespace) -> None:
 def _run(args: argparse.Namespace, progress: bool) -> tuple[dict[str, Any], Path]:
     """The run (run.json content) and its output directory; all input checked first."""
     from lexsumo.run.api import run_scenario, run_sumocfg
+    from lexsumo.run.paths import check_out_dir, safe_name
 
+    common = dict(quiet=args.quiet, progress=progress, gui=args.gui,
+                  replan_every=args.replan_every, fcd=args.fcd, gui_delay_ms=args.delay)
+    sumo_args = list(getattr(args, "sumo_args", []) or [])
+    overrides = _parse_set(args.set)
     if args.sumocfg:
-        out = Path(args.out or Path("runs") / Path(args.sumocfg).stem)
+        out = check_out_dir(args.out or Path("runs") / safe_name(Path(args.sumocfg).stem))
         return run_sumocfg(
             args.sumocfg, ego=args.ego, begin=args.begin,
             duration=60.0 if args.duration is None else args.duration,
             method=args.method, seed=args.seed, out_dir=out,
-            radius=60.0 if args.radius is None else args.radius, quiet=args.quiet,
-            progress=progress, gui=args.gui, replan_every=args.replan_every), out
+            radius=60.0 if args.radius is None else args.radius, sumo_args=sumo_args,
+            overrides=overrides, **common), out
     from lexsumo.run.overrides import apply_overrides
     from lexsumo.run.scenario import load_scenario
 
-    overrides = _parse_set(args.set)
     if args.duration is not None:
         overrides["scenario.duration"] = args.duration
     if args.radius is not None:
         overrides["perception.radius"] = args.radius
+    if sumo_args:
+        overrides["scenario.sumo_args"] = [*_scenario_sumo_args(args.scenario), *sumo_args]
     scn = load_scenario(args.scenario)
     if overrides:
         scn = apply_overrides(scn, overrides)
-    out = Path(args.out or Path("runs") / scn.name)
-    return run_scenario(scn, method=args.method, seed=args.seed, out_dir=out,
-                        quiet=args.quiet, progress=progress, gui=args.gui,
-                        replan_every=args.replan_every), out
+    out = check_out_dir(args.out or Path("runs") / safe_name(scn.name))
+    return run_scenario(scn, method=args.method, seed=args.seed, out_dir=out, **common), out
+
+
+def _scenario_sumo_args(path: str) -> list[str]:
+    """The scenario's own ``scenario.sumo_args`` (validated later by the loader)."""
+    from lexsumo.run.scenario import load_scenario
+
+    return list(load_scenario(path).sumo_args)
 
 
 def run_command(args: argparse.Namespace) -> int:

@@ -25,7 +25,8 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
                  seed: int | None = None, out_dir: str | os.PathLike,
                  overrides: dict[str, Any] | None = None, quiet: bool = True,
                  progress: bool = False, gui: bool = False, replan_every: int | None = None,
-                 hook: Any = None, planner: Any = None) -> dict[str, Any]:
+                 hook: Any = None, planner: Any = None, fcd: str = "ego",
+                 gui_delay_ms: float | None = None) -> dict[str, Any]:
     """Run one scenario (a TOML path or a loaded Scenario); returns the run.json content.
 
     ``method``: a planner method or ``"sumo"`` (SUMO drives; rules evaluated).
@@ -36,6 +37,8 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
     an immediate re-plan when the stored plan would break a rule above its rank.
     ``hook(t, sumo_module)``: called after each SUMO step (tests use it to inject faults).
     ``planner``: a prebuilt planner instead of one from the scenario's ``[planner]``.
+    ``fcd``: ``"ego"`` (default, the ego only), ``"all"`` or ``"none"``;
+    ``gui_delay_ms``: sumo-gui delay per step (with ``gui``).
     """
     from lexsumo.run.overrides import apply_overrides
     from lexsumo.run.scenario import load_scenario
@@ -45,7 +48,8 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
         scn = apply_overrides(scn, overrides)
     spec = spec_from_scenario(scn, method, seed)
     return closed_loop(spec, out_dir=out_dir, quiet=quiet, progress=progress, gui=gui,
-                       replan_every=replan_every, hook=hook, planner=planner)
+                       replan_every=replan_every, hook=hook, planner=planner, fcd=fcd,
+                       gui_delay_ms=gui_delay_ms)
 
 
 def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0,
@@ -54,12 +58,18 @@ def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0
                 planner: PlannerConfig | dict[str, Any] | None = None,
                 radius: float = 60.0, quiet: bool = True, progress: bool = False,
                 gui: bool = False, replan_every: int | None = None, hook: Any = None,
-                planner_obj: Any = None) -> dict[str, Any]:
+                planner_obj: Any = None, sumo_args: list[str] | None = None,
+                overrides: dict[str, Any] | None = None, fcd: str = "ego",
+                gui_delay_ms: float | None = None) -> dict[str, Any]:
     """Take over ``ego`` (an id or ``"auto"``) in an existing SUMO configuration.
 
     ``planner``: the planner settings (a ``[planner]``-style dict or a PlannerConfig);
-    ``planner_obj``: a prebuilt planner instead.
+    ``planner_obj``: a prebuilt planner instead. ``sumo_args``: more SUMO options
+    (outputs resolved inside ``out_dir``); ``overrides``: ``--set`` keys
+    (``lexsumo.run.spec.SUMOCFG_SET_KEYS``). ``seed`` None keeps the configuration's.
     """
-    spec = spec_from_sumocfg(cfg, ego, begin, duration, method, seed, planner, radius)
+    spec = spec_from_sumocfg(cfg, ego, begin, duration, method, seed, planner, radius,
+                             sumo_args, overrides)
     return closed_loop(spec, out_dir=out_dir, quiet=quiet, progress=progress, gui=gui,
-                       replan_every=replan_every, hook=hook, planner=planner_obj)
+                       replan_every=replan_every, hook=hook, planner=planner_obj, fcd=fcd,
+                       gui_delay_ms=gui_delay_ms)

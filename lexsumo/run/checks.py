@@ -63,6 +63,7 @@ class Checker:
         *,
         minimum: float | None = None,
         positive: bool = False,
+        maximum: float | None = None,
     ) -> float:
         value = self.table.get(name, default) if default is not None else self.required(name)
         ok = isinstance(value, int | float) and not isinstance(value, bool)
@@ -75,14 +76,19 @@ class Checker:
             expected = f"must be a number >= {minimum:g}"
         else:
             expected = "must be a number"
+        if ok and maximum is not None and value > maximum:
+            ok, expected = False, f"{expected} <= {maximum:g}"
         if not ok:
             raise self.error(name, expected, value)
         return float(value)
 
-    def integer(self, name: str, default: int | None = None, *, minimum: int = 0) -> int:
+    def integer(self, name: str, default: int | None = None, *, minimum: int = 0,
+                maximum: int | None = None) -> int:
         value = self.table.get(name, default) if default is not None else self.required(name)
-        if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
-            raise self.error(name, f"must be an integer >= {minimum}", value)
+        bad = not isinstance(value, int) or isinstance(value, bool) or value < minimum
+        if bad or (maximum is not None and value > maximum):
+            rng = f"in [{minimum}, {maximum}]" if maximum is not None else f">= {minimum}"
+            raise self.error(name, f"must be an integer {rng}", value)
         return int(value)
 
     def boolean(self, name: str, default: bool) -> bool:

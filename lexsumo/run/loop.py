@@ -68,6 +68,7 @@ class _Outcome:
     status: str = STATUS_OK
     error: str | None = None
     ctrl: Any = None
+    vtype: dict[str, str] | None = None  # the ego's vType, read at takeover
 
     def fail(self, reason: str, error: str) -> None:
         self.end_reason, self.status, self.error = reason, STATUS_FAILED, error
@@ -110,24 +111,30 @@ def _insert_ego(sumo: Any, spec: RunSpec) -> None:
                      departPos=f"{ins['depart_pos']:g}", departSpeed=f"{ins['depart_speed']:g}")
 
 
-def _sumo_args(spec: RunSpec, out: Path, gui: bool) -> list[str]:
+def _sumo_args(spec: RunSpec, out: Path, gui: bool, fcd: str
+               ) -> tuple[list[str], dict[str, Path]]:
+    """SUMO's command line (without the binary) and the output files lexsumo reads.
+
+    Checks first (nothing is written before): user output paths inside ``out``."""
+    from lexsumo.run.outputs import checked_user_args, output_args
     from lexsumo.sumo.session import headless_config
 
-    args = list(spec.sumo_args)
+    args = checked_user_args(list(spec.sumo_args), out)
+    extra, files = output_args(args, out, fcd)
     if spec.sumocfg is not None:
+        out.mkdir(parents=True, exist_ok=True)
         cfg = spec.sumocfg if gui else headless_config(spec.sumocfg, out / "sumo.sumocfg")
         args = ["-c", str(cfg), *args]
-    args += [
-        "--fcd-output", str(out / "fcd.xml"),
+    args += extra + [
         "--collision.check-junctions", "true",
         "--collision.action", "warn",
         "--collision.mingap-factor", "0",  # physical contact only (default: gap < minGap)
         "--no-step-log", "true",
         "--duration-log.disable", "true",
     ]
-    if "--seed" not in args:
+    if spec.pass_seed and "--seed" not in args:
         args += ["--seed", str(spec.seed)]
-    return args
+    return args, files
 
 
 def _progress_bar(spec: RunSpec, enabled: bool) -> Any:
@@ -149,9 +156,11 @@ def _auto_ego(sumo: Any, spec: RunSpec, t: float) -> str:
 
 
 def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
-           replan_every: int | None, hook: Any, bar: Any) -> None:
+           replan_every: int | None, hook: Any, bar: Any,
+           ctrl_kwargs: dict[str, Any] | None = None) -> None:
     """Step SUMO until the run ends, filling ``res``; run failures are recorded in
     ``res``, a ValueError (bad input only seen while running) propagates."""
+    from lexsumo.run.outputs import ego_vtype
     from lexsumo.sumo.controller import EgoController, EgoFault
     from lexsumo.sumo.session import sumo_errors
 
@@ -163,7 +172,7 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
             method=SUMO_METHOD if spec.method == SUMO_METHOD else None,
             takeover_time=spec.takeover, start_lat=spec.start_lat,
             init_speed=spec.init_speed, extend_route=spec.extend_route,
-            jaywalkers=spec.jaywalkers, replan_every=replan_every)
+            jaywalkers=spec.jaywalkers, replan_every=replan_every, **(ctrl_kwargs or {}))
 
     t_end = None if spec.duration_from_takeover else spec.begin + spec.duration
     try:
@@ -184,6 +193,8 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
             if spec.strict_present and not ctrl.active and t >= spec.begin - 1e-9:
                 require_present(sumo, spec.ego_id, t)
             rec = ctrl.step()
+            if res.vtype is None and ctrl.active:
+                res.vtype = ego_vtype(sumo, spec.ego_id)
             if t_end is None and ctrl.active:
                 t_end = ctrl.takeover_at + spec.duration
             if rec is not None:
@@ -210,24 +221,61 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
         res.fail("error", f"{type(exc).__name__}: {exc}")
 
 
+def _ctrl_kwargs(gui_delay_ms: float | None) -> dict[str, Any]:
+    """``gui_delay_ms`` for the controller, only when given and accepted."""
+    if gui_delay_ms is None:
+        return {}
+    import inspect
+
+    from lexsumo.sumo.controller import EgoController
+
+    params = inspect.signature(EgoController.__init__).parameters
+    if "gui_delay_ms" not in params and not any(
+            p.kind is p.VAR_KEYWORD for p in params.values()):
+        raise ValueError("--delay: this EgoController does not support a GUI delay yet")
+    return {"gui_delay_ms": float(gui_delay_ms)}
+
+
+def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
+                  ego: str) -> dict[str, Any]:
+    """After SUMO closed: fcd.xml filtered, ego.vtype.add.xml, the ego's tripinfo."""
+    from lexsumo.run.outputs import VTYPE_FILE, filter_fcd, read_tripinfo, write_vtype
+
+    if fcd == "ego" and "fcd_raw" in files:
+        filter_fcd(files["fcd_raw"], out / "fcd.xml", ego)
+    if res.vtype is not None:
+        write_vtype(out / VTYPE_FILE, res.vtype)
+    extra: dict[str, Any] = {"fcd": fcd}
+    trip = read_tripinfo(files["tripinfo"], ego)
+    if trip is not None:
+        extra["tripinfo"] = trip
+    return extra
+
+
 def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
                 progress: bool = False, gui: bool = False, replan_every: int | None = None,
-                hook: Any = None, planner: Any = None) -> dict[str, Any]:
+                hook: Any = None, planner: Any = None, fcd: str = "ego",
+                gui_delay_ms: float | None = None) -> dict[str, Any]:
     """Run a RunSpec into ``out_dir``; returns the run.json content (see the module doc).
 
-    ``planner``: a prebuilt planner instead of one built from ``spec.planner``.
+    ``planner``: a prebuilt planner instead of one built from ``spec.planner``;
+    ``fcd``: ``ego`` | ``all`` | ``none`` (``lexsumo.run.outputs``); ``gui_delay_ms``:
+    passed to the controller (sumo-gui delay) when given.
     """
-    from lexsumo.sumo.session import SumoSession
+    from lexsumo.run.paths import check_out_dir
+    from lexsumo.sumo.session import SumoSession, sumo_binary
 
     if replan_every is not None and replan_every < 1:
         raise ValueError(f"replan_every must be an integer >= 1, got {replan_every}")
+    out = check_out_dir(out_dir)
+    ctrl_kwargs = _ctrl_kwargs(gui_delay_ms)
+    args, files = _sumo_args(spec, out, gui, fcd)  # checks before anything is written
     planner = get_planner(spec.planner) if planner is None else _reset(planner)
     rule_names = tuple(planner.rule_names)
-    out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for stale in ("run.json", "steps.parquet"):
         (out / stale).unlink(missing_ok=True)
-    session = SumoSession(_sumo_args(spec, out, gui), gui=gui, error_log=out / "sumo.log")
+    session = SumoSession(args, gui=gui, error_log=out / "sumo.log")
     res, bar, bad_input = _Outcome(), None, False
     wall0 = time.perf_counter()
     try:
@@ -235,7 +283,7 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
         if spec.insert is not None:
             _insert_ego(session.module, spec)
         bar = _progress_bar(spec, progress and not quiet)
-        _drive(session, spec, planner, res, replan_every, hook, bar)
+        _drive(session, spec, planner, res, replan_every, hook, bar, ctrl_kwargs)
     except ValueError:
         bad_input = True
         raise
@@ -249,14 +297,19 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
         if not bad_input:
             write_steps(out / "steps.parquet", res.rows, rule_names)
     ctrl = res.ctrl
+    extra = {"ego": spec.ego_id, "step_length": spec.step_length,
+             "replan_every": ctrl.replan_every if ctrl is not None else replan_every,
+             "planner": spec.planner_table, "network": str(spec.network),
+             "sumo_command": [sumo_binary("sumo-gui" if gui else "sumo"), *session.started_args]}
+    compile_s = getattr(ctrl, "compile_s", None)
+    if isinstance(compile_s, int | float):
+        extra["compile_s"] = float(compile_s)
+    extra.update(_finish_files(out, files, fcd, res, spec.ego_id))
     record = RunRecord(
         scenario=spec.name, scenario_file=spec.scenario_file, method=spec.method,
         seed=spec.seed, rules=list(rule_names), versions=versions(session),
         status=res.status, error=res.error, end_reason=res.end_reason,
         summary=summarise(res.rows, rule_names, spec.step_length, wall, res.timings,
                           ctrl.takeover_at if ctrl is not None else None),
-        extra={"ego": spec.ego_id, "step_length": spec.step_length,
-               "replan_every": ctrl.replan_every if ctrl is not None else replan_every,
-               "planner": spec.planner_table})
+        extra=extra)
     return write_run_json(out / "run.json", record)
-

@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from lexsumo.run import bounds as B
 from lexsumo.run.checks import Checker as _Checker
 from lexsumo.run.checks import resolve_file as _resolve
 
@@ -163,11 +164,12 @@ def _lane_point(file: Path, prefix: str, value: Any, net: _NetIndex) -> LanePoin
     lane = c.string("lane")
     if lane not in net.lanes:
         raise ValueError(f"{file}: key '{prefix}.lane' names lane {lane!r} not in the network")
-    pos = c.number("pos", minimum=0.0)
+    pos = c.number("pos", minimum=0.0, maximum=B.POS_MAX)
     length = net.lanes[lane][0]
     if pos > length:
         raise c.error("pos", f"must be <= the length of lane {lane!r} ({length:.2f} m)", pos)
-    return LanePoint(lane=lane, pos=pos, lat=c.number("lat", 0.0))
+    lat = c.number("lat", 0.0, minimum=-B.LATERAL_MAX, maximum=B.LATERAL_MAX)
+    return LanePoint(lane=lane, pos=pos, lat=lat)
 
 
 def _net(file: Path, s: _Checker, network: Path) -> _NetIndex:
@@ -196,16 +198,18 @@ def _scenario_table(file: Path, top: _Checker) -> tuple[dict[str, Any], _NetInde
         ]
         for key in ("routes", "additional")
     }
-    begin = s.number("begin", 0.0, minimum=0.0)
-    step_length = s.number("step_length", 0.1, positive=True)
-    duration = s.number("duration", positive=True)
+    begin = s.number("begin", 0.0, minimum=0.0, maximum=B.TIME_MAX)
+    step_length = s.number("step_length", 0.1, minimum=B.STEP_LENGTH[0],
+                           maximum=B.STEP_LENGTH[1])
+    duration = s.number("duration", positive=True, maximum=B.DURATION_MAX)
     if duration < step_length:
         raise s.error("duration", f"must be at least one step ({step_length:g} s)", duration)
     out = dict(
         name=s.string("name", file.stem),
         description=s.string("description", " ", nonempty=False).strip(),
         network=network, step_length=step_length, begin=begin, duration=duration,
-        seed=s.integer("seed", 0), sumo_args=s.strings("sumo_args"), **files,
+        seed=s.integer("seed", 0, maximum=B.SEED_MAX - 1), sumo_args=s.strings("sumo_args"),
+        **files,
     )
     return out, net
 
@@ -248,7 +252,7 @@ def _takeover(e: _Checker, insert: bool, depart: float) -> float | None:
         if raw != "insertion":
             raise e.error("takeover", 'must be "insertion" or a time in s', raw)
         return None
-    takeover = e.number("takeover", minimum=0.0)
+    takeover = e.number("takeover", minimum=0.0, maximum=B.TIME_MAX)
     if insert and takeover < depart:
         raise e.error("takeover", f"must be >= ego.depart ({depart:g})", takeover)
     return takeover
@@ -267,21 +271,22 @@ def _ego_table(file: Path, top: _Checker, begin: float, net: _NetIndex) -> EgoSp
             "vehicle keeps its own route)"
         )
     _check_route(file, route, net)
-    depart = e.number("depart", begin, minimum=0.0)
+    depart = e.number("depart", begin, minimum=0.0, maximum=B.TIME_MAX)
     if depart < begin:
         raise e.error("depart", f"must be >= scenario.begin ({begin:g})", depart)
     vtype = e.string("vtype", "passenger")
-    depart_lane = e.integer("depart_lane", 0)
-    depart_pos = e.number("depart_pos", 0.0, minimum=0.0)
+    depart_lane = e.integer("depart_lane", 0, maximum=1000)
+    depart_pos = e.number("depart_pos", 0.0, minimum=0.0, maximum=B.POS_MAX)
     if insert:
         _check_depart(e, route, depart_lane, depart_pos, vtype, net)
     return EgoSpec(
         id=e.string("id", "ego"), insert=insert, route=route, depart=depart,
         depart_pos=depart_pos, depart_lane=depart_lane,
-        depart_speed=e.number("depart_speed", 0.0, minimum=0.0),
-        start_lat=e.number("start_lat", 0.0), takeover=_takeover(e, insert, depart),
-        vtype=vtype, length=e.number("length", 4.5, positive=True),
-        width=e.number("width", 1.8, positive=True),
+        depart_speed=e.number("depart_speed", 0.0, minimum=0.0, maximum=B.SPEED_MAX),
+        start_lat=e.number("start_lat", 0.0, minimum=-B.LATERAL_MAX, maximum=B.LATERAL_MAX),
+        takeover=_takeover(e, insert, depart), vtype=vtype,
+        length=e.number("length", 4.5, minimum=B.LENGTH[0], maximum=B.LENGTH[1]),
+        width=e.number("width", 1.8, minimum=B.WIDTH[0], maximum=B.WIDTH[1]),
     )
 
 
@@ -293,9 +298,11 @@ def _planner_table(file: Path, top: _Checker) -> PlannerConfig:
     if not isinstance(table, dict):
         raise top.error("planner", "must be a table", table)
     try:
-        return PlannerConfig.from_dict(copy.deepcopy(table))
+        config = PlannerConfig.from_dict(copy.deepcopy(table))
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{file}: {exc}") from None
+    B.check_planner(file, config)
+    return config
 
 
 def _jaywalker_tables(file: Path, top: _Checker, ego_id: str,
@@ -325,9 +332,11 @@ def _jaywalker_tables(file: Path, top: _Checker, ego_id: str,
             id=jid,
             start=_lane_point(file, f"jaywalker[{i}].start", j.required("start"), net),
             target=_lane_point(file, f"jaywalker[{i}].target", j.required("target"), net),
-            speed=j.number("speed", 1.3, positive=True),
-            trigger_time=j.number("trigger_time", minimum=0.0) if has_t else None,
-            trigger_distance=j.number("trigger_distance", positive=True) if has_d else None,
+            speed=j.number("speed", 1.3, positive=True, maximum=B.SPEED_MAX),
+            trigger_time=(j.number("trigger_time", minimum=0.0, maximum=B.TIME_MAX)
+                          if has_t else None),
+            trigger_distance=(j.number("trigger_distance", positive=True,
+                                       maximum=B.RADIUS_MAX) if has_d else None),
             after=after,
         ))
     return out
@@ -346,7 +355,8 @@ def scenario_from_dict(data: dict[str, Any], path: str | Path) -> Scenario:
     ego = _ego_table(file, top, fields["begin"], net)
     planner = _planner_table(file, top)
     p = _Checker(file, "perception", raw.get("perception", {}), _PERCEPTION_KEYS)
-    perception = PerceptionSpec(radius=p.number("radius", 60.0, positive=True))
+    perception = PerceptionSpec(radius=p.number("radius", 60.0, positive=True,
+                                                maximum=B.RADIUS_MAX))
     jaywalkers = _jaywalker_tables(file, top, ego.id, net)
     expected = raw.get("expected", {})
     if not isinstance(expected, dict):
@@ -374,6 +384,8 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ValueError(f"{file}: malformed TOML: not UTF-8 text") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{file}: malformed TOML: {str(exc).splitlines()[0]}") from None
+    except RecursionError:
+        raise ValueError(f"{file}: malformed TOML: nested too deeply") from None
     return scenario_from_dict(data, file)
 
 

@@ -15,6 +15,9 @@ class SumoConfig:
     net_file: Path | None
     step_length: float
     begin: float
+    end: float | None = None
+    seed: int | None = None  # the configuration's <seed>; None: SUMO's default
+    inputs: tuple[tuple[str, str, Path], ...] = ()  # (option, value as written, path)
 
 
 def read_sumocfg(path: str | os.PathLike) -> SumoConfig:
@@ -36,7 +39,17 @@ def read_sumocfg(path: str | os.PathLike) -> SumoConfig:
     try:
         step = float(parseTime(opts.get("step-length", "1")))
         begin = float(parseTime(opts.get("begin", "0")))
+        end = float(parseTime(opts["end"])) if opts.get("end") not in (None, "") else None
+        seed = int(opts["seed"]) if opts.get("seed") not in (None, "") else None
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{cfg}: bad time value in the configuration: {exc}") from None
+        raise ValueError(f"{cfg}: bad time or seed value in the configuration: {exc}") from None
     net_file = (cfg.parent / net.split(",")[0]).resolve() if net else None
-    return SumoConfig(cfg.resolve(), net_file, step, begin)
+    inputs = tuple((k, part, (cfg.parent / part).resolve())
+                   for k in INPUT_OPTIONS if opts.get(k)
+                   for part in (p.strip() for p in str(opts[k]).split(",")) if part)
+    return SumoConfig(cfg.resolve(), net_file, step, begin, end, seed, inputs)
+
+
+#: input file options of a configuration checked to exist before SUMO starts
+INPUT_OPTIONS = ("net-file", "route-files", "additional-files", "weight-files",
+                 "junction-taz", "state-files")

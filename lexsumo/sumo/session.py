@@ -7,6 +7,7 @@ row) and its ``close`` is idempotent and safe after SUMO died.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 from pathlib import Path
@@ -33,6 +34,61 @@ def sumo_binary(name: str = "sumo") -> str:
     return found
 
 
+def check_display() -> None:
+    """A one-line ValueError when no X/Wayland display is available for sumo-gui."""
+    if os.environ.get("WAYLAND_DISPLAY"):
+        return
+    disp = os.environ.get("DISPLAY", "")
+    if not disp:
+        raise ValueError("--gui: no display (DISPLAY is not set); run without --gui, or "
+                         "under X (e.g. xvfb-run)")
+    if disp.startswith(":") and not disp.startswith("::"):
+        num = disp[1:].split(".")[0]
+        sock = Path(f"/tmp/.X11-unix/X{num}")
+        if num.isdigit() and Path("/tmp/.X11-unix").is_dir() and not sock.exists():
+            raise ValueError(f"--gui: display {disp} is not reachable (no {sock}); run "
+                             "without --gui, or under X (e.g. xvfb-run)")
+
+
+class _captured_fds:  # noqa: N801 - a context manager used like a function
+    """Redirect the process's stdout/stderr (fds 1, 2) to a temp file: libsumo prints
+    its errors there, and lexsumo reports them as one line instead."""
+
+    def __enter__(self) -> _captured_fds:
+        import sys
+        import tempfile
+
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(Exception):
+                stream.flush()
+        self._tmp = tempfile.TemporaryFile(mode="w+b")
+        self._saved = []
+        for fd in (1, 2):
+            try:
+                self._saved.append((fd, os.dup(fd)))
+                os.dup2(self._tmp.fileno(), fd)
+            except OSError:
+                pass
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for fd, saved in self._saved:
+            os.dup2(saved, fd)
+            os.close(saved)
+        self._saved = []
+
+    def text(self) -> str:
+        self._tmp.seek(0)
+        return self._tmp.read().decode(errors="replace")
+
+
+def _first_error(text: str) -> str:
+    for line in text.splitlines():
+        if "Error" in line:
+            return line.strip()
+    return ""
+
+
 def sumo_errors(path: Path | None) -> str:
     """First 'Error:' line of a SUMO error log, or ''."""
     if path is None or not Path(path).exists():
@@ -57,6 +113,7 @@ class SumoSession:
         self.error_log = error_log
         self.module: Any = None
         self.closed = True
+        self.started_args: list[str] = []  # the command line actually started (no binary)
 
     def start(self) -> SumoSession:
         global _OPEN
@@ -66,21 +123,31 @@ class SumoSession:
         if self.error_log is not None:
             Path(self.error_log).parent.mkdir(parents=True, exist_ok=True)
             args += ["--error-log", str(self.error_log)]
+        if self.gui:
+            check_display()
+            args += ["--start", "--quit-on-end"]
+        self.started_args = args
+        captured = ""
         try:
             if self.gui:
                 import traci
 
-                traci.start([sumo_binary("sumo-gui"), *args, "--start", "--quit-on-end"])
+                traci.start([sumo_binary("sumo-gui"), *args])
                 self.module = traci
             else:
                 import libsumo
 
                 if libsumo.isLoaded():
                     libsumo.close()
-                libsumo.start([sumo_binary("sumo"), *args])
+                with _captured_fds() as cap:
+                    try:
+                        libsumo.start([sumo_binary("sumo"), *args])
+                    finally:
+                        captured = cap.text()
                 self.module = libsumo
         except Exception as exc:
-            detail = sumo_errors(self.error_log) or str(exc).splitlines()[0]
+            detail = (sumo_errors(self.error_log) or _first_error(captured)
+                      or (str(exc).splitlines() or [type(exc).__name__])[0])
             raise ValueError(f"SUMO failed to start: {detail}") from exc
         self.closed = False
         _OPEN = self

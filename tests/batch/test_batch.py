@@ -72,7 +72,7 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
     ids = expected_ids(spec)
     out = tmp_path / "out"
     cmd = [str(Path(sys.executable).parent / "lexsumo"), "batch", str(spec), "--out", str(out),
-           "--workers", "2", "--runner", RUNNER, "--no-progress"]
+           "--workers", "2", "--runner", RUNNER, "--allow-runner", "--no-progress"]
     proc = subprocess.Popen(cmd, env=_env(), start_new_session=True,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 240
@@ -117,7 +117,7 @@ SC = SCENARIOS / "post_overtake.toml"
     (f'scenarios = ["{SC}"]\nmethods = []\nseeds = [0]',
      "key 'methods' must be a non-empty list of strings"),
     (f'scenarios = ["{SC}"]\nmethods = ["sumo"]\nseeds = [0, 1.5]',
-     "key 'seeds[1]' must be an integer >= 0, got 1.5"),
+     "key 'seeds[1]' must be an integer in [0, 2147483647], got 1.5"),
     (f'scenarios = ["{SC}"]\nmethods = ["sumo"]\nseeds = "0"',
      "key 'seeds' must be a non-empty list of integers"),
     (f'scenarios = ["{SC}"]\nmethods = ["sumo", "fast"]\nseeds = [0]',
@@ -186,7 +186,7 @@ def test_existing_batch_without_resume_is_refused_and_kept(tmp_path, capsys):
     out, _ = local_batch()
     before = snapshot(out / "runs" / EXPECTED_IDS[0])
     spec = eight_run_spec(tmp_path / "spec.toml")
-    assert main(["batch", str(spec), "--out", str(out), "--runner", RUNNER]) == 2
+    assert main(["batch", str(spec), "--out", str(out), "--runner", RUNNER, "--allow-runner"]) == 2
     err = capsys.readouterr().err.strip()
     assert "already holds a batch" in err and "--resume" in err and "\n" not in err
     assert snapshot(out / "runs" / EXPECTED_IDS[0]) == before

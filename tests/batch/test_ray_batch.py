@@ -90,7 +90,7 @@ def test_ray_batch_gives_the_local_results(ray_cluster, tmp_path):
     out = tmp_path / "ray"
     r = subprocess.run([sys.executable, "-m", "lexsumo.cli.main", "batch", str(spec), "--out",
                         str(out), "--backend", "ray", "--address", ray_cluster,
-                        "--runner", RUNNER, "--no-progress"],
+                        "--runner", RUNNER, "--allow-runner", "--no-progress"],
                        env=_env(), capture_output=True, text=True, timeout=400)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "8 runs: 8 ok, 0 failed" in r.stdout
@@ -115,7 +115,8 @@ def test_unreachable_ray_address_is_a_one_line_error(tmp_path):
     spec = eight_run_spec(tmp_path / "spec.toml")
     r = subprocess.run([sys.executable, "-m", "lexsumo.cli.main", "batch", str(spec), "--out",
                         str(tmp_path / "o"), "--backend", "ray", "--address",
-                        f"127.0.0.1:{_free_port()}", "--runner", RUNNER, "--no-progress"],
+                        f"127.0.0.1:{_free_port()}", "--runner", RUNNER, "--allow-runner",
+                        "--no-progress"],
                        env=_env(), capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr[-2000:]
     assert "cannot connect to a Ray cluster" in r.stderr.strip().splitlines()[-1]

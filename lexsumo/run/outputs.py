@@ -1,0 +1,117 @@
+"""SUMO's files of a run: the command line's outputs, tripinfo, fcd.xml, the ego's vType.
+
+* ``tripinfo.xml``: ``--tripinfo-output`` (with ``.write-unfinished``, so an ego that has
+  not arrived gets an entry at the end); run.json ``tripinfo`` is the ego's entry.
+* ``fcd.xml`` (``--fcd``): ``ego`` (default) keeps only the ego's ``<vehicle>`` entries
+  (SUMO writes every vehicle to ``.fcd.all.xml``, filtered after close, because an
+  ``--ego auto`` id is unknown when SUMO starts); ``all`` keeps SUMO's file; ``none``
+  writes none.
+* ``ego.vtype.add.xml``: the ego's vType, so the ego-only fcd.xml replays in SUMO::
+
+      sumo -n NET.net.xml -a DIR/ego.vtype.add.xml --device.fcd-replay.files DIR/fcd.xml
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+from lexsumo.run.paths import option_value, resolve_sumo_outputs
+
+FCD_MODES = ("ego", "all", "none")
+FCD_ALL = ".fcd.all.xml"
+TRIPINFO = "tripinfo.xml"
+VTYPE_FILE = "ego.vtype.add.xml"
+
+
+def output_args(user: list[str], out: Path, fcd: str) -> tuple[list[str], dict[str, Path]]:
+    """lexsumo's output options (those the user did not give) and the files to read."""
+    if fcd not in FCD_MODES:
+        raise ValueError(f"--fcd: expected one of {', '.join(FCD_MODES)}, got {fcd!r}")
+    args: list[str] = []
+    files: dict[str, Path] = {}
+    user_fcd = option_value(user, "--fcd-output")
+    if user_fcd is None and fcd != "none":
+        files["fcd_raw"] = out / (FCD_ALL if fcd == "ego" else "fcd.xml")
+        args += ["--fcd-output", str(files["fcd_raw"])]
+    trip = option_value(user, "--tripinfo-output")
+    files["tripinfo"] = Path(trip) if trip else out / TRIPINFO
+    if trip is None:
+        args += ["--tripinfo-output", str(files["tripinfo"])]
+    if option_value(user, "--tripinfo-output.write-unfinished") is None:
+        args += ["--tripinfo-output.write-unfinished", "true"]
+    return args, files
+
+
+def checked_user_args(args: list[str], out: Path) -> list[str]:
+    """``args`` with relative output paths inside ``out`` (outside ones refused)."""
+    return resolve_sumo_outputs(args, out, "SUMO options")
+
+
+def read_tripinfo(path: Path, ego: str) -> dict[str, Any] | None:
+    """The ego's ``<tripinfo>`` attributes (numbers as floats), None if absent."""
+    if not ego or not Path(path).is_file():
+        return None
+    try:
+        for _, el in ET.iterparse(path):
+            if el.tag == "tripinfo" and el.get("id") == ego:
+                return {k: _num(v) for k, v in el.attrib.items() if k != "id"}
+            el.clear()
+    except ET.ParseError:
+        return None
+    return None
+
+
+def _num(v: str) -> Any:
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def filter_fcd(raw: Path, dest: Path, ego: str) -> None:
+    """Write ``dest`` with only the ego's ``<vehicle>`` per timestep; remove ``raw``."""
+    if not raw.is_file():
+        return
+    tmp = dest.with_name(f".{dest.name}.tmp")
+    try:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write('<?xml version="1.0" encoding="UTF-8"?>\n<fcd-export>\n')
+            for _, el in ET.iterparse(raw):
+                if el.tag != "timestep":
+                    continue
+                keep = [v for v in el if v.tag == "vehicle" and v.get("id") == ego]
+                if keep:
+                    fh.write(f'  <timestep time="{el.get("time")}">\n')
+                    for v in keep:
+                        fh.write(f"    {ET.tostring(v, encoding='unicode').strip()}\n")
+                    fh.write("  </timestep>\n")
+                el.clear()
+            fh.write("</fcd-export>\n")
+        os.replace(tmp, dest)
+    except ET.ParseError:  # SUMO died mid-write: keep what SUMO wrote
+        tmp.unlink(missing_ok=True)
+        os.replace(raw, dest)
+        return
+    raw.unlink(missing_ok=True)
+
+
+def ego_vtype(sumo: Any, ego: str) -> dict[str, str] | None:
+    """The ego's vType attributes read from the running SUMO (None if it is gone)."""
+    try:
+        tid = sumo.vehicle.getTypeID(ego)
+        vt = sumo.vehicletype
+        return {"id": tid, "vClass": vt.getVehicleClass(tid), "length": f"{vt.getLength(tid):g}",
+                "width": f"{vt.getWidth(tid):g}", "minGap": f"{vt.getMinGap(tid):g}",
+                "maxSpeed": f"{vt.getMaxSpeed(tid):g}"}
+    except Exception:  # noqa: BLE001 - the ego left the simulation
+        return None
+
+
+def write_vtype(path: Path, attrs: dict[str, str]) -> None:
+    """``ego.vtype.add.xml``: one ``<vType>`` in an ``<additional>`` file."""
+    root = ET.Element("additional")
+    ET.SubElement(root, "vType", attrs)
+    ET.ElementTree(root).write(path, encoding="unicode")
