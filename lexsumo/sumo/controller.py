@@ -108,7 +108,8 @@ class EgoController:
             sub-steps (longer SUMO steps); None: see the module doc's schedule.
         vclass: SUMO vehicle class for the route's lanes; None: the ego's vType's.
         respect_signals: a red light ahead becomes a standing obstacle at its stop line.
-        gui_delay_ms: sumo-gui only: ``gui.setDelay`` ms between steps (None: keep).
+        gui_delay_ms: sumo-gui only: ms of wall time per SUMO step (``gui.setDelay`` where
+            the module has it, else the controller sleeps; None: sumo-gui's own delay).
     """
 
     def __init__(
@@ -265,6 +266,7 @@ class EgoController:
         if self.finished:
             return None
         self.link.pending_move = False  # the step just taken applied it
+        self.gui.pace()
         t = float(self.sumo.simulation.getTime())
         if not self.active:
             if self.link.present() and (self.takeover_time is None

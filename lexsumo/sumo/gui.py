@@ -2,14 +2,20 @@
 
 :class:`GuiView` is used by :class:`lexsumo.sumo.controller.EgoController`; it is active
 only when the SUMO module has a ``gui`` domain with a view (sumo-gui through traci), and
-then at takeover tracks and zooms to the ego and sets the delay, and on every new plan
+then at takeover tracks and zooms to the ego, paces the loop to ``delay_ms`` per step,
+and on every new plan
 draws the plan's trajectory as a polygon (layer ``LAYER``, updated with
 ``polygon.setShape``) and colours the ego by the plan's rank. Every call is cosmetic: a
 failing one disables the view, never the run.
+
+TraCI has no ``gui.setDelay`` (eclipse-sumo/sumo#5430; only sumo-gui's ``--delay`` option
+at start): the delay is used when the module has it, else :meth:`GuiView.pace` sleeps so
+that each controller step takes at least ``delay_ms`` of wall time.
 """
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import numpy as np
@@ -30,7 +36,7 @@ class GuiView:
     Args:
         sumo: the traci (or libsumo) module.
         ego_id: SUMO vehicle id of the ego.
-        delay_ms: ``gui.setDelay`` ms between simulation steps at takeover (None: keep).
+        delay_ms: ms of wall time per simulation step (None: sumo-gui's own delay).
     """
 
     def __init__(self, sumo: Any, ego_id: str, delay_ms: float | None = None) -> None:
@@ -38,6 +44,7 @@ class GuiView:
         self.view = self._view()
         self.poly_id = f"lexsumo_plan_{ego_id}"
         self._poly = False
+        self._last = 0.0
         self.n_drawn = 0
 
     @property
@@ -65,8 +72,19 @@ class GuiView:
             gui.setZoom(self.view, ZOOM)
             if self.delay_ms is not None and hasattr(gui, "setDelay"):
                 gui.setDelay(float(self.delay_ms))
+                self.delay_ms = None  # sumo-gui paces itself
         except Exception:  # noqa: BLE001 - cosmetic
             self.view = None
+
+    def pace(self) -> None:
+        """Sleep until ``delay_ms`` have passed since the previous call (GUI only)."""
+        if self.view is None or not self.delay_ms:
+            return
+        now = time.perf_counter()
+        wait = self._last + 1e-3 * float(self.delay_ms) - now
+        if self._last and wait > 0:
+            time.sleep(wait)
+        self._last = time.perf_counter()
 
     def show_plan(self, plan: Any, state: EgoState | None) -> None:
         """Draw ``plan.states (T+1, 4)`` (local frame of ``state``, world frame centre
