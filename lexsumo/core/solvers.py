@@ -123,15 +123,18 @@ def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
                 rel = "finite" if low == -np.inf else rel
                 raise ValueError(f"option {key}: expected a number {rel}, got {v!r}")
     for key in ("rho", "grow"):
-        if key in opts and not (isinstance(opts[key], int | float) and opts[key] > 1):
-            raise ValueError(f"option {key}: expected a number > 1, got {opts[key]!r}")
+        v = opts.get(key, 2.0)
+        if isinstance(v, bool) or not (isinstance(v, int | float) and np.isfinite(v)
+                                       and 1 < v <= 1e6):
+            raise ValueError(f"option {key}: expected a number > 1 (finite, <= 1e6), got {v!r}")
     if "beta" in opts and not (isinstance(opts["beta"], float) and 0 < opts["beta"] < 1):
         raise ValueError(f"option beta: expected a float in (0, 1), got {opts['beta']!r}")
     if "a" in opts and not (isinstance(opts["a"], int | float) and opts["a"] > 1):
         raise ValueError(f"option a: expected a number > 1, got {opts['a']!r}")
     for key in ("max_iter", "min_iter", "max_ls", "k", "k_max", "inner_max", "maxiter"):
-        if key in opts and not (isinstance(opts[key], int) and opts[key] >= 1):
-            raise ValueError(f"option {key}: expected an integer >= 1, got {opts[key]!r}")
+        v = opts.get(key, 1)
+        if isinstance(v, bool) or not (isinstance(v, int) and 1 <= v <= 10_000_000):
+            raise ValueError(f"option {key}: expected an integer >= 1 (<= 1e7), got {v!r}")
     if opts.get("schedule", "geometric") not in ("geometric", "adaptive"):
         raise ValueError(
             f"option schedule: expected 'geometric' or 'adaptive', got {opts['schedule']!r}"

@@ -43,6 +43,7 @@ from lexsumo.core.solvers import make_solver
 from lexsumo.driving.dynamics import VehicleParams, input_bounds, rollout_fine, step_np
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
 from lexsumo.driving.scene import Scene
+from lexsumo.driving.scene_checks import check_scene
 
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
@@ -223,9 +224,7 @@ class Planner:
         if not isinstance(scene, Scene):
             raise ValueError(
                 f"scene: expected a lexsumo.driving.scene.Scene, got {type(scene).__name__}")
-        v = float(np.asarray(scene.ego_v))
-        if not np.isfinite(v):
-            raise ValueError(f"scene.ego_v: expected a finite speed in m/s, got {v}")
+        check_scene(scene)  # NaN/inf or absurd values: a ValueError naming the field
         return scene
 
     def _local(self, scene: Scene) -> Scene:

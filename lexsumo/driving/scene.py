@@ -19,6 +19,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from lexsumo.driving.scene_checks import check_inputs, select_agents
+
 MAX_LANES = 8
 LANE_POINTS = 24
 MAX_AGENTS = 16
@@ -109,13 +111,16 @@ def make_scene(
         ``ok`` bool (direction matches the route), ``speed`` m/s limit.
     agents: dicts with ``xy`` (2,), ``vel`` (2,), ``heading`` rad, ``length`` m,
         ``width`` m, ``mass`` kg, ``kind`` KIND_*.
-    Lanes/agents beyond MAX_LANES/MAX_AGENTS are dropped (callers sort by distance).
+    Lanes beyond MAX_LANES are dropped (callers sort by distance); beyond MAX_AGENTS
+    agents the nearest are kept. NaN/inf or absurd values (negative speed, zero
+    sizes, unknown kind) raise ValueError naming the field (``scene_checks``).
     Traffic inputs (see :func:`traffic_fields`): agents' optional ``on_road``, ``stops``
     and ``zones``.
     """
     L, A = MAX_LANES, MAX_AGENTS
-    lanes = list(lanes)[:L]
-    agents = list(agents)[:A]
+    lanes, agents = list(lanes), list(agents)
+    check_inputs(lanes, agents, goal_xy, ego_v)  # a ValueError naming the bad field
+    lanes, agents = lanes[:L], select_agents(agents, A)
     lane_xy = np.zeros((L, LANE_POINTS, 2))
     for i, lane in enumerate(lanes):
         lane_xy[i] = resample_polyline(lane["xy"])
