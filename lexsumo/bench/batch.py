@@ -1,4 +1,7 @@
-"""``lexsumo bench batch [--json FILE] [--quick]``: batch throughput with 1 and 2 local workers.
+"""``lexsumo bench batch [--json FILE] [--quick] [--ray]``: batch throughput, 1 vs 2 workers.
+
+Local: 1 and 2 spawned worker processes. ``--ray``: the same batch on a Ray cluster of 1
+and of 2 nodes (1 CPU each) started on loopback (``lexsumo.batch.cluster.LocalCluster``).
 
 A fixed small batch (``post_overtake``, 1 s simulated per run; ``sumo`` and ``time-scale``
 with 2 planner starts over 4 seeds = 8 runs, or 4 ``sumo`` runs with ``--quick``) runs once
@@ -34,8 +37,10 @@ def _spec(path: Path, quick: bool) -> Path:
     return path
 
 
-def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list[dict[str, Any]]:
-    """Run the fixed batch with each worker count; one row per count (best of the reps)."""
+def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False,
+            ray: bool = False) -> list[dict[str, Any]]:
+    """Run the fixed batch with each worker (or Ray node) count; one row per count, best
+    of the repetitions."""
     from lexsumo.batch.runner import run_batch
     from lexsumo.batch.spec import load_spec, parse_spec
 
@@ -49,12 +54,11 @@ def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list
         best: dict[int, dict[str, Any]] = {}
         for i, w in enumerate(order):
             load1 = os.getloadavg()[0]
-            t0 = time.perf_counter()
-            res = run_batch(spec, root / f"r{i}w{w}", workers=w, progress=False)
-            wall = time.perf_counter() - t0
+            wall, res = _timed(spec, root / f"r{i}w{w}", w, ray)
             if res.failed:
                 raise RuntimeError(f"bench batch had failed runs:\n{res.summary()}")
-            row = {"workers": w, "runs": res.total, "wall_s": round(wall, 2),
+            row = {"backend": "ray" if ray else "local", "workers": w, "runs": res.total,
+                   "wall_s": round(wall, 2),
                    "runs_per_min": round(res.total / wall * 60, 2),
                    "walls_s": [*best.get(w, {}).get("walls_s", []), round(wall, 2)],
                    "cpu_count": os.cpu_count(), "load_avg_1min": round(load1, 2)}
@@ -71,10 +75,30 @@ def measure(workers_list: tuple[int, ...] = (1, 2), quick: bool = False) -> list
     return rows
 
 
+def _timed(spec: Any, out: Path, workers: int, ray: bool) -> tuple[float, Any]:
+    """Wall time s and result of one batch: ``workers`` local processes or Ray nodes.
+
+    For Ray the cluster start-up is not timed (a cluster is started once per job)."""
+    from lexsumo.batch.runner import run_batch
+
+    if not ray:
+        t0 = time.perf_counter()
+        res = run_batch(spec, out, workers=workers, progress=False)
+        return time.perf_counter() - t0, res
+    from lexsumo.batch.cluster import LocalCluster
+
+    with LocalCluster(nodes=workers, cpus_per_node=1) as address:
+        t0 = time.perf_counter()
+        res = run_batch(spec, out, backend="ray", address=address, progress=False)
+        return time.perf_counter() - t0, res
+
+
 def main(args: argparse.Namespace) -> int:
     """Print the table; write the rows as JSON to ``args.json`` if given."""
-    rows = measure(quick=bool(getattr(args, "quick", False)))
-    print(f"{'workers':>7} {'runs':>5} {'wall_s':>8} {'runs/min':>9} {'speedup':>8} {'load':>6}")
+    ray = bool(getattr(args, "ray", False))
+    rows = measure(quick=bool(getattr(args, "quick", False)), ray=ray)
+    unit = "nodes" if ray else "workers"
+    print(f"{unit:>7} {'runs':>5} {'wall_s':>8} {'runs/min':>9} {'speedup':>8} {'load':>6}")
     for r in rows:
         print(f"{r['workers']:>7} {r['runs']:>5} {r['wall_s']:>8.1f} {r['runs_per_min']:>9.2f} "
               f"{r['speedup']:>8.2f} {r['load_avg_1min']:>6.1f}")

@@ -13,6 +13,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("name", choices=BENCHES)
     p.add_argument("--json", metavar="FILE", help="write the rows as a JSON list")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    p.add_argument("--ray", action="store_true",
+                   help="batch: 1 vs 2 Ray nodes on loopback instead of local workers")
     p.add_argument("--scenes", type=int, metavar="N", help="quality: number of generated scenes")
     p.set_defaults(func=run)
 
