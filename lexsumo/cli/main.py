@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+from typing import Any
 
 # subcommand -> module exposing add_parser(subparsers); each sets ``func(args) -> int``
 COMMANDS = {
@@ -21,9 +22,16 @@ COMMANDS = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (no usage block): ``lexsumo run: error: ...``."""
+
+    def error(self, message: str) -> Any:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message.splitlines()[0]} (see --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``lexsumo`` parser with every subcommand registered."""
-    parser = argparse.ArgumentParser(prog="lexsumo", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="lexsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for modname in COMMANDS.values():
         importlib.import_module(modname).add_parser(sub)
@@ -41,7 +49,10 @@ def main(argv: list[str] | None = None) -> int:
         i = argv.index("--")
         argv, extra = argv[:i], argv[i + 1:]
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse: --help (0) or a usage error (2, one line)
+        return int(exc.code or 0)
     args.sumo_args = extra
     try:
         if extra and args.command != "run":

@@ -58,7 +58,27 @@ def check_planner(file: Any, config: Any) -> None:
         v = getattr(config, key)
         if v is not None:
             check_range(file, f"planner.{key}", v, *lim[opt])
+    _check_rules(file, config)
     v = config.vehicle
     for attr, lo, hi in (("length", *LENGTH), ("width", *WIDTH), ("v_max", 0.1, SPEED_MAX)):
         if hasattr(v, attr):
             check_range(file, f"planner.vehicle.{attr}", getattr(v, attr), lo, hi)
+
+
+def _check_rules(file: Any, config: Any) -> None:
+    """Every ``planner.rules`` name is registered (after ``rule_modules`` are imported)."""
+    import importlib
+
+    import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
+    from lexsumo.core.rulebook import rule_factory, rule_names
+
+    for m in config.rule_modules:
+        try:
+            importlib.import_module(m)
+        except ImportError as exc:
+            raise ValueError(f"{file}: key 'planner.rule_modules': cannot import {m!r} "
+                             f"({exc})") from None
+    for i, spec in enumerate(config.rule_specs):
+        if rule_factory(spec["name"]) is None:
+            raise ValueError(f"{file}: key 'planner.rules' entry {i}: unknown rule "
+                             f"{spec['name']!r} (valid: {', '.join(rule_names())})")
