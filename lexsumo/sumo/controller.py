@@ -50,10 +50,9 @@ made). Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed",
 "teleported", "off_route"}``; arrival at the route's end sets ``finished`` and
 ``end_reason = "arrived"``. In sumo-gui (traci) :mod:`lexsumo.sumo.gui` shows the plans.
 
-Modules: :mod:`~lexsumo.sumo.egolink` (takeover, commands, faults, route extension),
-:mod:`~lexsumo.sumo.perceive` (Scene), :mod:`~lexsumo.sumo.signals` (red lights),
-:mod:`~lexsumo.sumo.observer` (the ``sumo`` method), :mod:`~lexsumo.sumo.convert`
-(pose conventions); the bicycle step is ``lexsumo.driving.dynamics.step_np``.
+Modules: ``egolink`` (vType, takeover, commands, faults, route extension), ``perceive``
+(Scene), ``signals`` (red lights), ``observer`` (the ``sumo`` method, records),
+``convert`` (poses, frames, schedule), ``gui``; the bicycle step is ``dynamics.step_np``.
 """
 
 from __future__ import annotations
@@ -72,9 +71,9 @@ from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
 from lexsumo.sumo.gui import GuiView
 from lexsumo.sumo.network import NetworkGeometry, load_network
-from lexsumo.sumo.observer import Observer, observe_step
+from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
-from lexsumo.sumo.perceive import Perceived, Perception, footprints_overlap
+from lexsumo.sumo.perceive import Perception, footprints_overlap
 from lexsumo.sumo.route import RoutePath
 from lexsumo.sumo.signals import stop_lines
 
@@ -290,19 +289,8 @@ class EgoController:
         for j in self.jaywalkers:
             j.update(self.sumo, t, self.dt, ego_xy)
 
-    def _record(self, t: float, st: EgoState, accel: float, steer: float, rank: int,
-                per: Perceived, collision: bool, sumo_collision: bool,
-                viol: dict[str, float], *, plan_ms: float = 0.0, fallback: bool = False,
-                planned: bool = False, timing: StepTiming | None = None) -> StepRecord:
-        """The one StepRecord builder: state ``st`` at ``t`` s, the executed input."""
-        return StepRecord(
-            time=t, x=st.x, y=st.y, heading=st.yaw, speed=st.v, accel=float(accel),
-            steer=float(steer), rank=int(rank), plan_ms=plan_ms, n_agents=int(per.n_agents),
-            collision=bool(collision),
-            violations={name: float(viol[name]) for name in self.rule_names},
-            fallback=bool(fallback), sumo_collision=bool(sumo_collision),
-            route_s=float(per.route_s), lat=float(per.route_lat), planned=planned,
-            timing=timing or StepTiming())
+    def _record(self, *args: Any, **kw: Any) -> StepRecord:
+        return make_record(self.rule_names, *args, **kw)
 
     def _control_step(self, t: float) -> StepRecord:
         assert self.state is not None and self.perception is not None and self.route is not None
@@ -368,8 +356,7 @@ class EgoController:
         for k in range(n):
             if force or self._plan is None or since >= self.replan_every:
                 cur = EgoState(*map(float, x))
-                sub = scene if k == 0 else rebase_scene(
-                    scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, k * h)
+                sub = scene if k == 0 else self._sub_scene(scene, st, cur, k * h)
                 plan_ms += self._replan(sub, t + k * h)
                 self.gui.show_plan(self._plan, cur)
                 planned, since, force = True, 0, False
@@ -389,6 +376,15 @@ class EgoController:
                 "plan": first_plan, "plan_ms": plan_ms, "planned": planned,
                 "fallback": fallback, "since": since,
                 "accel_cmd": float(u0[0]) if n == 1 else a_sum / n}
+
+    def _sub_scene(self, scene: Scene, st: EgoState, cur: EgoState, tau: float) -> Scene:
+        """``scene`` (perceived at ``st``) re-expressed at the sub-step state ``cur``,
+        ``tau`` s later; route lanes get the anticipatory limit at ``cur``'s arc length."""
+        assert self.perception is not None and self.route is not None
+        sub = rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau)
+        s_sub, _ = self.route.project(np.array([cur.x, cur.y]))
+        lanes = self.perception._lanes_world(np.array([st.x, st.y]))  # the scene's (cached)
+        return sub._replace(lane_speed=self.perception.route_speed(lanes, s_sub))
 
     def _surprised(self, viol: dict[str, float]) -> bool:
         """The executed step violates a rule ranked above the stored plan's rank."""

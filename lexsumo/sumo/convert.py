@@ -64,7 +64,9 @@ def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
     """``scene`` (local frame of the ego at time 0) seen from the ego at ``pose = (x m,
     y m, yaw rad)`` of that frame, ``tau`` s later, at speed ``v`` m/s: lanes and goal
     moved rigidly, agents advanced by their constant-velocity prediction (``agent_xy +
-    tau · agent_vel``) and then moved; padded rows stay zero. Lane speeds are kept."""
+    tau · agent_vel``) and then moved, stop lines moved, right-of-way zones moved with
+    their time windows shifted by ``tau`` (a window already over is dropped); padded rows
+    stay zero. Lane speeds are kept."""
     x, y, yaw = pose
     c, s = math.cos(yaw), math.sin(yaw)
     rot = np.array([[c, -s], [s, c]])  # p_new = (p_old - (x, y)) @ rot
@@ -78,9 +80,19 @@ def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
     agent_vel = (scene.agent_vel @ rot) * am[:, None]
     head = np.where(am, np.remainder(scene.agent_heading - yaw + np.pi, 2 * np.pi) - np.pi,
                     scene.agent_heading)
-    return scene._replace(lane_xy=lane_xy, agent_xy=agent_xy, agent_vel=agent_vel,
-                          agent_heading=head, goal_xy=move(scene.goal_xy),
-                          ego_v=np.asarray(v, dtype=np.float64))
+    out = scene._replace(lane_xy=lane_xy, agent_xy=agent_xy, agent_vel=agent_vel,
+                         agent_heading=head, goal_xy=move(scene.goal_xy),
+                         ego_v=np.asarray(v, dtype=np.float64))
+    if hasattr(scene, "stop_xy"):  # traffic rulebook fields
+        sm = scene.stop_half_width > 0
+        out = out._replace(stop_xy=move(scene.stop_xy) * sm[:, None],
+                           stop_heading=np.where(sm, scene.stop_heading - yaw, 0.0))
+    if hasattr(scene, "zone_xy"):
+        zm = scene.zone_mask & (scene.zone_t1 - tau > 0)
+        out = out._replace(zone_xy=move(scene.zone_xy) * zm[:, None], zone_mask=zm,
+                           zone_t0=np.where(zm, np.maximum(scene.zone_t0 - tau, 0.0), 0.0),
+                           zone_t1=np.where(zm, scene.zone_t1 - tau, 0.0))
+    return out
 
 
 def schedule(dt: float, plan_dt: float, replan_every: int | None) -> tuple[int, int]:

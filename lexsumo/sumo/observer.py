@@ -74,6 +74,23 @@ class Observer:
         return math.atan(math.tan(math.asin(sb)) * (p.l_f + p.l_r) / p.l_r)
 
 
+def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: float,
+                steer: float, rank: int, per: Perceived, collision: bool,
+                sumo_collision: bool, viol: dict[str, float], *, plan_ms: float = 0.0,
+                fallback: bool = False, planned: bool = False,
+                timing: StepTiming | None = None) -> StepRecord:
+    """The one StepRecord builder: state ``st`` at ``t`` s, the executed input, the
+    violations of ``rule_names``."""
+    return StepRecord(
+        time=t, x=st.x, y=st.y, heading=st.yaw, speed=st.v, accel=float(accel),
+        steer=float(steer), rank=int(rank), plan_ms=plan_ms, n_agents=int(per.n_agents),
+        collision=bool(collision),
+        violations={name: float(viol[name]) for name in rule_names},
+        fallback=bool(fallback), sumo_collision=bool(sumo_collision),
+        route_s=float(per.route_s), lat=float(per.route_lat), planned=planned,
+        timing=timing or StepTiming())
+
+
 def observe_step(ctrl: Any, t: float) -> StepRecord | None:
     """One observed SUMO step of ``ctrl`` (an ``EgoController`` with ``method="sumo"``):
     the record of the step that ended at ``t`` s (None at the first), the new sample."""
