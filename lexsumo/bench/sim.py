@@ -8,6 +8,11 @@ upkeep); ``realtime_factor`` = simulated s / wall s of the whole measured run.
 
 Targets (issue 4): perceive + actuate <= 1 ms per step; >= 50x real time on the
 infeasible jaywalker at 0.1 s steps.
+
+Overhead (:func:`overhead`): SUMO's ``bs3d`` game at demand scale 4 and 0.1 s steps, the
+same ego and 20 s window (10 s with ``--quick``) twice: plain libsumo with the
+controller's subscriptions (ego + vehicle / person context within 60 m, read every
+step) vs ``EgoController(method="sumo")``; ``ratio`` = lexsumo / plain ms per step.
 """
 
 from __future__ import annotations
@@ -69,6 +74,12 @@ def main(args: argparse.Namespace) -> int:
                   f"{r['perceive_ms']:.3f}  plan {r['plan_ms']:.2f}  actuate "
                   f"{r['actuate_ms']:.3f} ms/step  ({r['steps']} steps, {r['end_reason']})",
                   flush=True)
+    o = overhead(quick)
+    rows.append({"overhead": o})
+    print(f"overhead {o['config']} x{o['scale']:g} ({o['vehicles']} vehicles, ego {o['ego']}, "
+          f"{o['steps']} steps from {o['begin']:g} s): plain libsumo {o['plain_ms']:.2f} vs "
+          f"lexsumo --method sumo {o['lexsumo_ms']:.2f} ms/step, ratio {o['ratio']:.2f} "
+          f"(target <= 1.3)", flush=True)
     if getattr(args, "json", None):
         Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
     return 0
