@@ -67,7 +67,8 @@ def _complete(runs: Path) -> list[str]:
                   if not p.name.startswith(".") and (p / "run.json").is_file())
 
 
-def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tmp_path):
+def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tmp_path,
+                                                                            capsys):
     spec = sumo_spec(tmp_path / "spec.toml", duration=2.0)
     ids = expected_ids(spec)
     out = tmp_path / "out"
@@ -88,6 +89,14 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
     done = _complete(out / "runs")
     assert 2 <= len(done) < len(ids), f"kill did not land part-way: {done}"
     before = {rid: snapshot(out / "runs" / rid) for rid in done}
+    manifest = json.loads((out / "batch.json").read_text())  # updated as runs finished
+    assert manifest["counts"].get("ok", 0) >= 1 and manifest["counts"]["pending"] >= 1
+    assert json.loads((out / ".lock").read_text())["pid"] == proc.pid  # left by the kill
+    # report before --resume: the finished runs, and the missing ones named
+    assert main(["report", str(out), "-o", str(tmp_path / "r" / "report.html")]) == 0
+    err = capsys.readouterr().err
+    missing = sorted(set(ids) - set(done))
+    assert f"{len(ids)} planned, {len(missing)} missing: {', '.join(missing)}" in err, err
     # an incomplete final directory (no run.json) must be redone, not skipped
     todo = sorted(set(ids) - set(done))
     (out / "runs" / todo[0]).mkdir(exist_ok=True)
@@ -104,6 +113,7 @@ def test_killed_batch_resumes_with_every_run_once_and_finished_runs_untouched(tm
         assert snapshot(out / "runs" / rid) == snap, f"{rid} was touched by the resume"
     assert pd.read_parquet(out / "runs" / todo[0] / "steps.parquet").shape[0] > 0
     assert json.loads((out / "batch.json").read_text())["counts"] == {"ok": len(ids)}
+    assert not (out / ".lock").exists()  # the dead batch's lock was taken over, released
 
 
 SC = SCENARIOS / "post_overtake.toml"
@@ -190,3 +200,31 @@ def test_existing_batch_without_resume_is_refused_and_kept(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "already holds a batch" in err and "--resume" in err and "\n" not in err
     assert snapshot(out / "runs" / EXPECTED_IDS[0]) == before
+
+
+def test_second_concurrent_batch_on_the_same_out_is_refused(tmp_path, capsys):
+    import socket
+
+    spec = sumo_spec(tmp_path / "spec.toml", duration=1.0)
+    out = tmp_path / "out"
+    out.mkdir()
+    holder = subprocess.Popen(["sleep", "60"])
+    try:
+        (out / ".lock").write_text(json.dumps({"pid": holder.pid,
+                                               "host": socket.gethostname()}))
+        assert main(["batch", str(spec), "--out", str(out), "--no-progress"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert "another batch is running" in err and str(holder.pid) in err, err
+        assert "\n" not in err and not (out / "runs").exists()
+    finally:
+        holder.kill()
+        holder.wait()
+
+
+def test_tmp_leftovers_are_named_in_the_refusal(tmp_path, capsys):
+    spec = sumo_spec(tmp_path / "spec.toml", duration=1.0)
+    out = tmp_path / "out"
+    (out / "runs" / ".tmp-x-1-abc").mkdir(parents=True)
+    assert main(["batch", str(spec), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert ".tmp-* leftovers" in err and "--resume" in err, err
