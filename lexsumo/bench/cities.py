@@ -76,6 +76,9 @@ def make_config(network: str, step: float, end: float, dest: Path) -> Path:
     headless_config(src, dest)  # inputs made absolute, <gui_only> dropped
     tree = ET.parse(dest)
     root = tree.getroot()
+    for sec in root:  # A10KW's verbose statistics would flood the bench's output
+        for el in [e for e in sec if e.tag in ("verbose", "duration-log.statistics")]:
+            sec.remove(el)
     time_sec = root.find("time")
     if time_sec is None:
         time_sec = ET.SubElement(root, "time")

@@ -3,11 +3,12 @@ line the ego passes.
 
 ``SignalWatch`` is a ``hook(t, sumo_module)`` for ``lexsumo.run.api.run_scenario`` /
 ``run_sumocfg``. Each step it asks SUMO for the ego's next traffic-light link
-(``vehicle.getNextTLS``: tls id, link index, distance, state). When that link drops
-out of the list while it was close ahead, the ego has crossed its stop line in this
-step (an ego off every lane, road "", is judged once it is back on one), and the
-crossing is logged with the state SUMO showed for the link at the step
-before (what held while the ego entered the junction): ``r``/``R``/``u`` is a red-light
+(``vehicle.getNextTLS``: tls id, link index, distance, state). When that signal drops
+out of the list (or its distance jumps up) while it was close ahead, the ego crossed
+its stop line in this step (an ego off every lane, road "", is judged once it is back
+on one). The crossing is logged with the state SUMO showed at the step before (what
+held while the ego entered the junction) for the last link the ego was on (a lane
+change in front of the line changes the link index): ``r``/``R``/``u`` is a red-light
 crossing. Independent of the planner's own signal rule.
 """
 
@@ -62,7 +63,8 @@ class SignalWatch:
             return
         cur = (nxt[0][0], int(nxt[0][1]), float(nxt[0][2]), nxt[0][3]) if nxt else None
         prev = self._prev
-        if prev is not None and prev[2] <= NEAR_M and (cur is None or cur[:2] != prev[:2]):
+        passed = cur is None or cur[0] != prev[0] or cur[2] > prev[2] + 1.0 if prev else False
+        if prev is not None and prev[2] <= NEAR_M and passed:
             if not sumo.vehicle.getRoadID(self.ego_id):
                 return  # off every lane (SUMO lost the link): decide once back on a lane
             self.crossings.append(Crossing(t, prev[0], prev[1], prev[3], prev[2]))

@@ -36,8 +36,8 @@ class _Sumo:
 
 
 def test_signal_watch_logs_the_state_before_the_stop_line():
-    seq = [[("C", 13, 20.0, "r")], [("C", 13, 4.0, "r")], [], [("D", 2, 80.0, "G")],
-           [("D", 2, 3.0, "G")], [("E", 0, 50.0, "G")]]
+    seq = [[("C", 12, 20.0, "G")], [("C", 13, 4.0, "r")], [], [("D", 2, 80.0, "G")],
+           [("D", 2, 3.0, "G")], [("E", 0, 50.0, "G")]]  # C: a lane change, then passed
     w = SignalWatch(ego_id="ego")
     fake = _Sumo(seq)
     for i in range(len(seq)):
