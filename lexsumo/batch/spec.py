@@ -198,12 +198,14 @@ def _runner(raw: dict[str, Any], where: Path, allow: bool) -> str:
         if not (opt_in or allow):
             raise ValueError(f"{where}: key 'runner' {runner!r} runs arbitrary code: add "
                              "allow_runner = true to the spec (or pass --allow-runner)")
-        from lexsumo.batch.worker import load_runner
+        import importlib
 
+        module, _, name = runner.partition(":")
         try:
-            load_runner(runner)
-        except ValueError as exc:
-            raise ValueError(f"{where}: key 'runner': {exc}") from None
+            getattr(importlib.import_module(module), name)
+        except (ImportError, AttributeError) as exc:
+            raise ValueError(f"{where}: key 'runner': cannot import {runner!r} ({exc})"
+                             ) from None
     return runner
 
 
