@@ -18,7 +18,8 @@ __all__ = ["check_out_dir", "safe_name", "resolve_sumo_outputs", "is_output_opti
            "option_value"]
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.=+-]+")
-_OUTPUT_EXACT = {"log", "l", "error-log", "message-log", "output-prefix", "log-file"}
+_OUTPUT_EXACT = {"log", "l", "error-log", "message-log", "output-prefix", "log-file",
+                 "netstate-dump", "ndump", "netstate", "summary", "tripinfo", "vehroutes"}
 
 
 def safe_name(name: str, default: str = "run") -> str:
