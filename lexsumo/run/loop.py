@@ -1,4 +1,10 @@
-"""The closed loop of one run: SUMO + EgoController -> steps.parquet, run.json, fcd.xml.
+"""The closed loop of one run: SUMO + EgoController -> steps.parquet, run.json, fcd.xml,
+tripinfo.xml, ego.vtype.add.xml (``lexsumo.run.outputs``), sumo.log.
+
+run.json also records ``sumo_command`` (the SUMO command line actually started), ``seed``
+(the SUMO seed in effect), ``network``, ``tripinfo`` (the ego's entry), ``fcd`` (mode)
+and ``compile_s`` (the controller's, when it has one). User SUMO options are checked
+first (``lexsumo.run.paths``): nothing is written before they pass.
 
 ``closed_loop(spec, out_dir=...)`` runs a :class:`lexsumo.run.spec.RunSpec` (already
 validated by ``lexsumo.run.spec``; the public entry points are ``lexsumo.run.api``). It
