@@ -259,10 +259,13 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
         raise ValueError(f"{cfg}: network file not found: {conf.net_file}")
     start = max(float(begin), conf.begin)
     _check_inputs(cfg, conf, start)
-    if isinstance(planner, PlannerConfig) and not overrides:
+    if isinstance(planner, PlannerConfig) and overrides:
+        raise ValueError("overrides: give the planner as a [planner]-style dict to use "
+                         "--set keys with it (not a PlannerConfig)")
+    if isinstance(planner, PlannerConfig):
         config, table = planner, {}
     else:
-        table = dict(planner or {}) if not isinstance(planner, PlannerConfig) else {}
+        table = dict(planner or {})
         table, radius, ego = sumocfg_overrides(dict(overrides or {}), table, radius, ego)
         try:
             config = PlannerConfig.from_dict(table)
