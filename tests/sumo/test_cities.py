@@ -1,11 +1,12 @@
 """The ``lexsumo bench cities`` harness on a representative subset, asserting the targets.
 
-The shipped signalised junction and the wheel's ``cross`` game: 1 auto ego, 20 s, 0.1 s
-steps, the planner against SUMO's own driver on the same ego and window. Targets
-(issue "Drive real junctions by the rules"): distance >= 0.9x SUMO's driver, no ego
-collision (SUMO's detection), no red-light crossing (SUMO's signal state), <= 2 % of
-the steps off the drivable area, no stop > 10 s while SUMO's driver moved, and SUMO's
-own driver never at the collision rank 0.
+The shipped signalised junction (a right turn on the permissive green, 30 s) and the
+wheel's ``cross`` game (20 s): 1 auto ego, 0.1 s steps, the planner against SUMO's own
+driver on the same ego and window. Targets (issue "Drive real junctions by the rules"):
+distance >= 0.9x SUMO's driver, no ego collision (SUMO's detection), no red-light
+crossing (SUMO's signal state), <= 2 % of the steps off the drivable area, no stop
+> 10 s while SUMO's driver moved, and SUMO's own driver never at the collision rank 0.
+All missed targets are reported together.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import pytest
 from lexsumo.bench import cities
 from lexsumo.sumo.redlight import Crossing, SignalWatch
 
-CASES = [("junction", 60.0), ("cross", 20.0)]
+CASES = [("junction", 100.0, 30.0), ("cross", 20.0, 20.0)]  # network, begin, duration s
 
 
 class _Veh:
@@ -55,17 +56,21 @@ def test_make_config_sets_the_step_length(tmp_path):
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize(("network", "begin"), CASES)
-def test_planner_meets_the_city_targets(network, begin, tmp_path):
-    case = {"network": network, "step": 0.1, "ego": 0, "begin": begin, "duration": 20.0}
+@pytest.mark.parametrize(("network", "begin", "duration"), CASES)
+def test_planner_meets_the_city_targets(network, begin, duration, tmp_path):
+    case = {"network": network, "step": 0.1, "ego": 0, "begin": begin, "duration": duration}
     row = cities.run_pair(case, tmp_path)
     p, s = row["planner"], row["sumo"]
     figures = cities._line(row)
     assert row["same_ego"], figures
     assert s["distance_m"] > 20.0, figures  # SUMO's driver moves in this window
-    assert 0 not in s["ranks"], figures  # SUMO's driver in its queue: not at rank 0
-    assert p["collisions"] == 0, figures
-    assert p["red_crossings"] == 0, (figures, p["red_detail"])
-    assert row["distance_ratio"] >= cities.TARGETS["distance_ratio"], figures
-    assert p["offroad_share"] <= cities.TARGETS["offroad_share"], figures
-    assert p["stop_while_sumo_moved_s"] <= cities.TARGETS["max_stop_s"], figures
+    t = cities.TARGETS
+    missed = [name for name, ok in [
+        ("SUMO's driver at rank 0", 0 not in s["ranks"]),
+        ("ego collision", p["collisions"] == 0),
+        (f"red light {p['red_detail']}", p["red_crossings"] == 0),
+        ("distance ratio", row["distance_ratio"] >= t["distance_ratio"]),
+        ("off drivable area", p["offroad_share"] <= t["offroad_share"]),
+        ("stop while SUMO moved", p["stop_while_sumo_moved_s"] <= t["max_stop_s"]),
+    ] if not ok]
+    assert not missed, f"{missed}: {figures}; ranks {p['ranks']} | {s['ranks']}"
