@@ -1,16 +1,6 @@
 """EgoController: lexsumo drives one vehicle inside any libsumo/traci loop.
 
-Usage (the user's own loop; works with ``import traci as sumo_module`` too)::
-
-    import libsumo
-    from lexsumo.sumo.controller import EgoController
-
-    libsumo.start(["sumo", "-c", "my.sumocfg"])
-    ctrl = EgoController("ego", {"method": "time-scale"}, sumo_module=libsumo)
-    while libsumo.simulation.getMinExpectedNumber() > 0 and not ctrl.finished:
-        libsumo.simulationStep()
-        rec = ctrl.step()          # a StepRecord; None until the ego is taken over
-    libsumo.close()
+Usage in the user's own loop (libsumo or traci): docs/PLUGIN.md.
 
 ``step()`` must be called once after every ``simulationStep()``. At time ``t`` it
 perceives the SUMO state (Scene in the ego's local frame), plans, integrates the
