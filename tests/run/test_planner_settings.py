@@ -96,7 +96,7 @@ def test_lambda0_reaches_the_time_scale_solver(tmp_path):
     scn = apply_overrides(load_scenario(_scenario(tmp_path)), {"planner.lambda0": 3.0})
     config = spec_from_scenario(scn, "time-scale", 0).planner
     assert config.solver_kwargs()["lam0"] == 3.0
-    planner = Planner(config.replace(rules=({"name": "progress"},), starts=1))
+    planner = Planner(config.replace(rules=({"name": "progress"},), rulebook="custom", starts=1))
     assert planner.solver.opts["lam0"] == 3.0 and planner.solver.cfg.lam0 == 3.0
     # without it, the method's default (one table: METHOD_OPTIONS, then the core's)
     default = Planner(PlannerConfig(rules=({"name": "progress"},), starts=1))
