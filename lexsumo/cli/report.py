@@ -101,11 +101,15 @@ def manifest_note(src: Path, complete: set[str]) -> str:
 
 
 def _good_view(src: Path, good: list[Path], tmp: Path) -> Path:
-    """A directory of symlinks to the reportable runs only."""
+    """A directory holding the reportable runs only (their files symlinked)."""
     view = tmp / "runs"
-    view.mkdir()
-    for i, d in enumerate(good):
-        (view / f"{i:05d}-{d.name}").symlink_to(d.resolve(), target_is_directory=True)
+    for d in good:
+        rel = d.resolve().relative_to(src.resolve()) if d != src else Path(d.name)
+        dest = view / rel
+        dest.mkdir(parents=True)
+        for f in d.iterdir():
+            if f.is_file():
+                (dest / f.name).symlink_to(f.resolve())
     return tmp
 
 
