@@ -55,7 +55,7 @@ import numpy as np
 
 from lexsumo.driving.dynamics import VehicleParams, step_np
 from lexsumo.driving.interface import PlannerLike
-from lexsumo.driving.scene import EgoState, Scene
+from lexsumo.driving.scene import EgoState, Scene, world_to_local
 from lexsumo.schema import SUMO_METHOD, StepRecord, StepTiming
 from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
@@ -369,12 +369,17 @@ class EgoController:
 
     def _sub_scene(self, scene: Scene, st: EgoState, cur: EgoState, tau: float) -> Scene:
         """``scene`` (perceived at ``st``) re-expressed at the sub-step state ``cur``,
-        ``tau`` s later; route lanes get the anticipatory limit at ``cur``'s arc length."""
+        ``tau`` s later, with the lanes around ``cur`` (network geometry, no SUMO read)
+        and the route lanes' anticipatory limit at ``cur``'s arc length."""
         assert self.perception is not None and self.route is not None
         sub = rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau)
-        s_sub, _ = self.route.project(np.array([cur.x, cur.y]))
-        lanes = self.perception._lanes_world(np.array([st.x, st.y]))  # the scene's (cached)
-        return sub._replace(lane_speed=self.perception.route_speed(lanes, s_sub))
+        xy = np.array([cur.x, cur.y])
+        s_sub, _ = self.route.project(xy)
+        lw = self.perception._lanes_world(xy)
+        return sub._replace(lane_xy=world_to_local(cur, lw["xy"]) * lw["mask"][:, None, None],
+                            lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
+                            lane_speed=self.perception.route_speed(lw, s_sub),
+                            lane_mask=lw["mask"].copy())
 
     def _surprised(self, viol: dict[str, float]) -> bool:
         """The executed step violates a rule ranked above the stored plan's rank."""

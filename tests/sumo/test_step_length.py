@@ -104,7 +104,7 @@ def _metrics(d: Path) -> dict:
             "max_heading_jump": float(dh.max()), "v_max": float(df.speed.max())}
 
 
-def _check_against_sumo(ours: dict, theirs: dict, on_road: float = 0.98) -> None:
+def _check_against_sumo(ours: dict, theirs: dict, on_road: float) -> None:
     assert ours["ego"] == theirs["ego"] and ours["steps"] >= 20
     assert ours["on_road"] >= on_road, ours
     assert ours["sumo_collisions"] == 0, ours
@@ -120,7 +120,7 @@ def test_shipped_scenario_at_one_second_steps(tmp_path: Path) -> None:
         run_scenario(path, method=m, out_dir=tmp_path / m, overrides=over)
         runs[m] = _metrics(tmp_path / m)
     # 0.95 measured (0.99 at 0.1 s): an early swerve around a slow car leaves the lane
-    # for 2 of 40 steps; the 0.98 target holds on the shipped scenario above
+    # for 2 of 40 steps; the 0.98 is not reached
     _check_against_sumo(runs["time-scale"], runs["sumo"], on_road=0.93)
     assert runs["time-scale"]["v_max"] <= 13.89 + 0.5  # the road's limit
 
@@ -132,5 +132,5 @@ def test_game_scenario_at_one_second_steps(tmp_path: Path) -> None:
                     out_dir=tmp_path / m, sumo_args=["--step-length", "1"])
         runs[m] = _metrics(tmp_path / m)
     # 0.95 measured (0.99 at 0.1 s): an early swerve around a slow car leaves the lane
-    # for 2 of 40 steps; the 0.98 target holds on the shipped scenario above
+    # for 2 of 40 steps; the 0.98 is not reached
     _check_against_sumo(runs["time-scale"], runs["sumo"], on_road=0.93)
