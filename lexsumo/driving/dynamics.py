@@ -141,6 +141,38 @@ def rollout_fine(s0: Any, u: Any, dt: float, params: VehicleParams, substeps: in
     return jnp.concatenate([s0[None], traj], axis=0)
 
 
+def rollout_vec(s0: Any, u: Any, dt: float, params: VehicleParams, substeps: int = 1) -> Any:
+    """:func:`rollout_fine` without a sequential scan (the same exact model; equal up to
+    floating-point reassociation of the cumulative sums): ``(T*substeps + 1, 4)``.
+
+    Only the saturated speed is a recurrence (unrolled, scalars); arc lengths, slip,
+    yaw increments and chords are vectorised over the N = T·substeps sub-steps; yaw and
+    position are cumulative sums.
+    """
+    s0 = jnp.asarray(s0, dtype=jnp.float64)
+    uu = jnp.repeat(jnp.asarray(u, dtype=jnp.float64).reshape(-1, 2), substeps, axis=0)
+    a, delta = uu[:, 0], uu[:, 1]  # (N,)
+    h, v_max = dt / substeps, params.v_max
+    vs = [s0[3]]
+    for k in range(uu.shape[0]):  # unrolled: v_{k+1} = clip(v_k + a_k h, 0, v_max)
+        vs.append(jnp.clip(vs[-1] + a[k] * h, 0.0, v_max))
+    v0 = jnp.stack(vs[:-1])  # (N,) speed at the start of each sub-step
+    v1 = v0 + a * h
+    small = jnp.abs(a) < _A_EPS
+    a_safe = jnp.where(small, 1.0, a)
+    dist = jnp.where(small, jnp.clip(v0 + 0.5 * a * h, 0.0, v_max) * h,
+                     (_speed_integral(v1, v_max) - _speed_integral(v0, v_max)) / a_safe)
+    beta = slip_angle(delta, params)
+    dyaw = jnp.sin(beta) / params.l_r * dist
+    chord = dist * jnp.sinc(dyaw / (2.0 * jnp.pi))
+    yaw = s0[2] + jnp.concatenate([jnp.zeros(1), jnp.cumsum(dyaw)])  # (N+1,)
+    ang = yaw[:-1] + beta + 0.5 * dyaw
+    x = s0[0] + jnp.concatenate([jnp.zeros(1), jnp.cumsum(chord * jnp.cos(ang))])
+    y = s0[1] + jnp.concatenate([jnp.zeros(1), jnp.cumsum(chord * jnp.sin(ang))])
+    traj = jnp.stack([x, y, yaw, jnp.stack(vs)], axis=1)
+    return traj.at[0].set(s0)
+
+
 def rollout(s0: Any, u: Any, dt: float, params: VehicleParams) -> Any:
     """States at the end of each input step: ``s0 (4,)``, ``u (2*T,)`` -> ``(T+1, 4)``."""
     return rollout_fine(s0, u, dt, params, 1)

@@ -40,8 +40,15 @@ import numpy as np
 import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
 from lexsumo.core.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_factory
 from lexsumo.core.solvers import make_solver
-from lexsumo.driving.dynamics import VehicleParams, input_bounds, rollout_fine, step_np
+from lexsumo.driving.dynamics import (
+    VehicleParams,
+    input_bounds,
+    rollout_fine,
+    rollout_vec,
+    step_np,
+)
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
+from lexsumo.driving.rules.geometry import lane_frame, split_rule
 from lexsumo.driving.scene import Scene
 from lexsumo.driving.scene_checks import check_scene
 
@@ -178,15 +185,24 @@ def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
     fn = get_rule(name, **params).fn
     if scale == 1.0:
         return fn
+    core = getattr(fn, "core", None)
+    if core is not None:  # keep the parts apart (the planner calls them separately)
+        return split_rule(lambda s, t, sc, fx, ln: scale * core(s, t, sc, fx, ln),
+                          fn.fixed, fn.uses_lane)
     return lambda states, times, scene: scale * fn(states, times, scene)
 
 
 class Planner:
     """Rulebook planner; ``plan(scene) -> Plan``, ``evaluate_motion(scene, states, dt)``."""
 
-    def __init__(self, config: PlannerConfig | dict[str, Any] | None = None) -> None:
+    def __init__(self, config: PlannerConfig | dict[str, Any] | None = None, *,
+                 hoist: bool = True) -> None:
+        """``hoist=False``: the reference evaluation (a scan rollout; every rule on its own,
+        with its own lane projection), which the equivalence tests and ``lexsumo bench
+        planner`` compare with; ``True``: the vectorised rollout and one lane projection
+        shared by the lane rules (the same values up to floating-point reassociation)."""
         cfg = config if isinstance(config, PlannerConfig) else PlannerConfig.from_dict(config)
-        self.config = cfg
+        self.config, self.hoist = cfg, bool(hoist)
         _import_rule_modules(cfg.rule_modules)
         specs = cfg.rule_specs
         names = [r["name"] for r in specs]
@@ -197,15 +213,17 @@ class Planner:
         self.rule_names: tuple[str, ...] = tuple(names)
         T, n_sub = cfg.steps, cfg.substeps
         self._times = jnp.arange(1, T * n_sub + 1, dtype=jnp.float64) * (cfg.dt / n_sub)
-
-        def make(fn: Any) -> Any:
-            return lambda traj, scene: fn(traj, self._times, scene)
-
-        # one shared rollout per evaluation (the core calls prepare once, then each rule)
-        rules = [Rule(n, make(f)) for n, f in zip(names, self._fns, strict=True)]
+        # one shared rollout (and lane projection) per evaluation: the core calls
+        # prepare once, then each rule
+        if self.hoist:
+            rules = [Rule(n, self._hoisted_rule(f)) for n, f in zip(names, self._fns, strict=True)]
+            prepare = self._prepare
+        else:
+            rules = [Rule(n, self._plain_rule(f)) for n, f in zip(names, self._fns, strict=True)]
+            prepare = lambda u, scene: self._traj(u, scene)[1:]  # noqa: E731
         levels = [tuple(rules[i] for i in lev) for lev in cfg.rule_levels]
         self.rulebook = Rulebook([lev[0] if len(lev) == 1 else lev for lev in levels],
-                                 prepare=lambda u, scene: self._traj(u, scene)[1:])
+                                 prepare=prepare)
         self.solver = make_solver(self.rulebook, cfg.method, 2 * T, starts=cfg.starts,
                                   **cfg.solver_kwargs())
         self.lo, self.hi = input_bounds(T, cfg.vehicle)
@@ -217,7 +235,34 @@ class Planner:
 
     def _traj(self, u: Any, scene: Scene) -> Any:
         s0 = jnp.stack([0.0, 0.0, 0.0, jnp.asarray(scene.ego_v, jnp.float64)])
-        return rollout_fine(s0, u, self.config.dt, self.config.vehicle, self.config.substeps)
+        roll = rollout_vec if self.hoist else rollout_fine
+        return roll(s0, u, self.config.dt, self.config.vehicle, self.config.substeps)
+
+    # -- fast evaluation: rules split into scene-only and decision parts, one lane frame
+    def _plain_rule(self, f: Any) -> Any:
+        return lambda traj, scene: f(traj, self._times, scene)
+
+    def _prepare(self, u: Any, scene: Scene) -> tuple[Any, Any]:
+        """``(states (K, 4), lane_frame of the ego centres or None)`` for decision u."""
+        traj = self._traj(u, scene)[1:]
+        uses = any(getattr(f, "uses_lane", False) for f in self._fns)
+        lane = lane_frame(traj[:, :2], scene.lane_xy, scene.lane_mask) if uses else None
+        return traj, lane
+
+    def _hoisted_rule(self, f: Any) -> Any:
+        """Rule i on the prepared ``(states, lane)``. Its decision-independent part
+        ``f.fixed(times, scene)`` depends on the solve's data only, so XLA's while-loop
+        invariant code motion computes it once per solve (measured: faster than passing
+        it precomputed, which costs a second jitted call per plan)."""
+        core, fixed = getattr(f, "core", None), getattr(f, "fixed", None)
+
+        def rule(z: tuple[Any, Any], scene: Scene) -> Any:
+            if core is None:  # a user rule: the plain function
+                return f(z[0], self._times, scene)
+            fx = None if fixed is None else fixed(self._times, scene)
+            return core(z[0], self._times, scene, fx, z[1] if f.uses_lane else None)
+
+        return rule
 
     @staticmethod
     def _check_scene(scene: Any) -> Scene:
@@ -300,7 +345,8 @@ class Planner:
             raise ValueError(f"u: expected shape ({T}, 2), got {arr.shape}")
         if not np.isfinite(arr).all():
             raise ValueError("u: expected finite inputs")
-        return self._violations_dict(np.asarray(self.rulebook.violations(arr.reshape(-1), scene)))
+        viol = self.rulebook.violations(arr.reshape(-1), scene)
+        return self._violations_dict(np.asarray(viol))
 
     def reset(self) -> None:
         """Forget the previous plan (the warm start): call between runs."""

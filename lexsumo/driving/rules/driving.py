@@ -24,14 +24,15 @@ from lexsumo.core.rulebook import register_rule
 from lexsumo.driving.rules.geometry import (
     BIG,
     agent_positions,
-    capsule_distance,
+    capsule_ends,
+    capsule_ends_distance,
     capsule_layout,
     disc_centres,
     disc_layout,
     ego_velocity,
-    lane_frame,
     polyline_distance,
     safe_norm,
+    split_rule,
 )
 from lexsumo.driving.scene import KIND_PEDESTRIAN
 
@@ -89,8 +90,10 @@ def avoid_collision(
     if int(n_discs) < 1 or int(agent_discs) < 1:
         raise ValueError(f"n_discs/agent_discs: expected >= 1, got {n_discs}/{agent_discs}")
     e_off, e_rad = disc_layout(ego_length, ego_width, int(n_discs))
+    e_half, e_r = capsule_layout(ego_length, ego_width)
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
+    def fixed(times: Any, scene: Any) -> dict[str, Any]:
+        """The decision-independent terms: agents' footprints and safety distances."""
         a_xy = agent_positions(scene, times)  # (K, A, 2)
         # pedestrians off every lane (sidewalk) get the smaller safety distance
         d_lane = polyline_distance(a_xy, scene.lane_xy, scene.lane_mask)  # (K, A, L)
@@ -101,27 +104,34 @@ def avoid_collision(
             on_road = jnp.where(known, scene.agent_on_road[None, :] > 0.5, on_road)
         ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
         safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
+        m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
+        out = {"m_eff": m_eff}
         if footprint == "capsule":
-            e_half, e_r = capsule_layout(ego_length, ego_width)
             a_half, a_r = capsule_layout(scene.agent_length, scene.agent_width)
-            dist = capsule_distance(states[:, None, :2], states[:, None, 2], e_half, a_xy,
-                                    scene.agent_heading[None, :], a_half[None, :])  # (K, A)
-            pen = jnp.maximum(0.0, e_r + a_r[None, :] + safety - dist)
+            out["ends"] = capsule_ends(a_xy, scene.agent_heading[None, :], a_half[None, :])
+            out["reach"] = e_r + a_r[None, :] + safety  # (K, A)
+        else:
+            a_off, a_rad = disc_layout(scene.agent_length, scene.agent_width, int(agent_discs))
+            out["a_c"] = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])
+            out["reach"] = e_rad + a_rad[None, :] + safety  # (K, A); a_c (K, A, na, 2)
+        return out
+
+    def core(states: Any, times: Any, scene: Any, fx: dict[str, Any], lane: Any) -> Any:
+        if footprint == "capsule":
+            e_a, e_b = capsule_ends(states[:, None, :2], states[:, None, 2], e_half)
+            dist = capsule_ends_distance(e_a, e_b, *fx["ends"])  # (K, A)
+            pen = jnp.maximum(0.0, fx["reach"] - dist)
             pen2 = pen * pen
         else:
             ego_c = disc_centres(states[:, :2], states[:, 2], e_off)  # (K, ne, 2)
-            a_off, a_rad = disc_layout(scene.agent_length, scene.agent_width, int(agent_discs))
-            a_c = disc_centres(a_xy, scene.agent_heading[None, :], a_off[None])  # (K, A, na, 2)
-            dist = safe_norm(ego_c[:, None, :, None, :] - a_c[:, :, None, :, :])
-            reach = e_rad + a_rad[None, :] + safety  # (K, A)
-            pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
+            dist = safe_norm(ego_c[:, None, :, None, :] - fx["a_c"][:, :, None, :, :])
+            pen = jnp.maximum(0.0, fx["reach"][:, :, None, None] - dist)
             pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
-        m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
         v_rel = ego_velocity(states)[:, None, :] - scene.agent_vel[None, :, :]
-        energy = 0.5e-3 * m_eff[None, :] * (jnp.sum(v_rel * v_rel, axis=-1) + v_floor**2)
+        energy = 0.5e-3 * fx["m_eff"][None, :] * (jnp.sum(v_rel * v_rel, axis=-1) + v_floor**2)
         return jnp.sum(jnp.where(scene.agent_mask[None, :], energy * pen2, 0.0))
 
-    return fn
+    return split_rule(core, fixed)
 
 
 def _min_over(dist: Any, select: Any) -> Any:
@@ -140,8 +150,8 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
     ox = jnp.array([0.5, 0.5, -0.5, -0.5]) * ego_length
     oy = jnp.array([0.5, -0.5, -0.5, 0.5]) * ego_width
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
-        _, lat, theta, over = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)
+    def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
+        _, lat, theta, over = lane
         rel = states[:, 2:3] - theta  # (K, L)
         e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
              + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
@@ -151,11 +161,11 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
         o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
         return jnp.sum(o * o)
 
-    return fn
+    return split_rule(core, uses_lane=True)
 
 
-def _nearest_lane(states: Any, scene: Any) -> Any:
-    dist = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)[0]  # (K, L)
+def _nearest_lane(lane: Any) -> Any:
+    dist = lane[0]  # (K, L), from lane_frame
     return dist, jnp.argmin(dist, axis=-1)
 
 
@@ -163,12 +173,12 @@ def speed_limit(tolerance: float = 0.0) -> RuleFn:
     """Excess speed over the limit of the nearest lane: ``Σ_k max(0, v - limit - tol)^2``."""
     tol = _positive("tolerance", tolerance, True)
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
-        _, idx = _nearest_lane(states, scene)
+    def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
+        _, idx = _nearest_lane(lane)
         excess = jnp.maximum(0.0, states[:, 3] - jnp.asarray(scene.lane_speed)[idx] - tol)
         return jnp.sum(excess * excess)
 
-    return fn
+    return split_rule(core, uses_lane=True)
 
 
 def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
@@ -181,13 +191,13 @@ def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
     if lanes not in ("any", "ok"):
         raise ValueError(f"lanes: expected 'any' or 'ok', got {lanes!r}")
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
-        dist, _ = _nearest_lane(states, scene)
+    def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
+        dist, _ = _nearest_lane(lane)
         sel = scene.lane_mask if lanes == "any" else scene.lane_mask & (scene.lane_ok > 0.5)
         g = jnp.maximum(0.0, _min_over(dist, sel) - tol)
         return jnp.sum(g * g)
 
-    return fn
+    return split_rule(core, uses_lane=True)
 
 
 def progress(tolerance: float = 0.0) -> RuleFn:

@@ -6,11 +6,31 @@ L lanes of P points, A agents, n discs). Units m, rad.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import jax.numpy as jnp
 
 BIG = 1e3  # m, distance used for padded (invalid) lanes
+
+
+def split_rule(core: Callable[..., Any], fixed: Callable[..., Any] | None = None,
+               uses_lane: bool = False) -> Callable[..., Any]:
+    """A rule ``fn(states (K, 4), times (K,), scene)`` made of two parts the planner can
+    call apart: ``fixed(times, scene)`` (the decision-independent terms, computed once
+    per scene) and ``core(states, times, scene, fixed, lane)`` with ``lane`` the ego's
+    :func:`lane_frame` (shared by every lane rule; None unless ``uses_lane``).
+
+    ``fn`` is exactly their composition; ``fn.core``, ``fn.fixed``, ``fn.uses_lane``
+    expose the parts.
+    """
+
+    def fn(states: Any, times: Any, scene: Any) -> Any:
+        lane = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask) if uses_lane else None
+        return core(states, times, scene, None if fixed is None else fixed(times, scene), lane)
+
+    fn.core, fn.fixed, fn.uses_lane = core, fixed, uses_lane  # type: ignore[attr-defined]
+    return fn
 
 
 def safe_norm(v: Any, axis: int = -1, eps: float = 1e-12) -> Any:
@@ -136,8 +156,17 @@ def capsule_distance(c1: Any, h1: Any, l1: Any, c2: Any, h2: Any, l2: Any) -> An
     the axes do not cross (the closest pair then involves an axis end point); crossing
     axes give at most the shorter half axis, i.e. still a deep overlap.
     """
-    d1 = jnp.stack([jnp.cos(h1), jnp.sin(h1)], axis=-1) * jnp.asarray(l1)[..., None]
-    d2 = jnp.stack([jnp.cos(h2), jnp.sin(h2)], axis=-1) * jnp.asarray(l2)[..., None]
-    a1, b1, a2, b2 = c1 - d1, c1 + d1, c2 - d2, c2 + d2
+    return capsule_ends_distance(*capsule_ends(c1, h1, l1), *capsule_ends(c2, h2, l2))
+
+
+def capsule_ends(c: Any, h: Any, half: Any) -> tuple[Any, Any]:
+    """Axis end points ``(a, b)``, each ``(..., 2)``, of capsules centred at ``c (..., 2)``
+    with heading ``h (...)`` rad and half axis length ``half`` m."""
+    d = jnp.stack([jnp.cos(h), jnp.sin(h)], axis=-1) * jnp.asarray(half)[..., None]
+    return c - d, c + d
+
+
+def capsule_ends_distance(a1: Any, b1: Any, a2: Any, b2: Any) -> Any:
+    """:func:`capsule_distance` from the axes' end points ``(..., 2)`` -> ``(...)``."""
     return jnp.minimum(jnp.minimum(_point_segment(a1, a2, b2), _point_segment(b1, a2, b2)),
                        jnp.minimum(_point_segment(a2, a1, b1), _point_segment(b2, a1, b1)))

@@ -20,7 +20,7 @@ from lexsumo.driving.rules.geometry import (
     _point_segment,
     agent_positions,
     capsule_layout,
-    lane_frame,
+    split_rule,
 )
 from lexsumo.driving.scene import KIND_VEHICLE
 
@@ -89,20 +89,25 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
     _positive("d_min", d_min, True)
     _positive("corridor", corridor, True)
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
-        a_xy = agent_positions(scene, times)  # (K, A, 2)
+    def fixed(times: Any, scene: Any) -> dict[str, Any]:
+        """Agents' centres ``(K, A, 2)``, lateral reach ``(A,)``, vehicles ``(A,)``."""
+        return {"a_xy": agent_positions(scene, times),
+                "lat_max": 0.5 * (ego_width + scene.agent_width) + corridor,
+                "veh": scene.agent_mask & (scene.agent_kind == KIND_VEHICLE)}
+
+    def core(states: Any, times: Any, scene: Any, fx: dict[str, Any], lane: Any) -> Any:
+        a_xy = fx["a_xy"]
         c, s = jnp.cos(states[:, 2])[:, None], jnp.sin(states[:, 2])[:, None]
         q = a_xy - states[:, None, :2]
         along = c * q[..., 0] + s * q[..., 1]
         lat = -s * q[..., 0] + c * q[..., 1]
         gap = along - 0.5 * ego_length - 0.5 * scene.agent_length[None]
-        inside = (jnp.abs(lat) < 0.5 * (ego_width + scene.agent_width[None]) + corridor) & (
-            along > 0.0)
-        sel = inside & scene.agent_mask[None] & (scene.agent_kind == KIND_VEHICLE)[None]
+        inside = (jnp.abs(lat) < fx["lat_max"][None]) & (along > 0.0)
+        sel = inside & fx["veh"][None]
         g = jnp.maximum(0.0, d_min + headway * states[:, 3:4] - gap)
         return jnp.sum(jnp.where(sel, g * g, 0.0))
 
-    return fn
+    return split_rule(core, fixed)
 
 
 def _yaw_rate(states: Any, times: Any) -> Any:
@@ -137,8 +142,8 @@ def progress_rate(margin: float = 1.0) -> RuleFn:
     """
     margin = _positive("margin", margin, True)
 
-    def fn(states: Any, times: Any, scene: Any) -> Any:
-        dist, _, theta, _ = lane_frame(states[:, :2], scene.lane_xy, scene.lane_mask)
+    def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
+        dist, _, theta, _ = lane
         ok = scene.lane_mask & (scene.lane_ok > 0.5)
         dist = jnp.where(ok[None], dist, BIG)
         one = jnp.arange(dist.shape[1])[None] == jnp.argmin(dist, axis=1)[:, None]  # (K, L)
@@ -148,7 +153,7 @@ def progress_rate(margin: float = 1.0) -> RuleFn:
         g = jnp.maximum(0.0, v_des - margin - states[:, 3] * jnp.cos(states[:, 2] - th))
         return jnp.sum(g * g)
 
-    return fn
+    return split_rule(core, uses_lane=True)
 
 
 #: the traffic rulebook (docs/RULES.md), most important first: rule tables
