@@ -177,3 +177,21 @@ def test_modules_and_functions_stay_small() -> None:
                     long_functions.append(f"{rel}:{node.lineno} {node.name} ({n} lines)")
     assert not long_modules, f"modules over {MAX_MODULE_LINES} lines: {long_modules}"
     assert not long_functions, f"functions over {MAX_FUNCTION_LINES} lines: {long_functions}"
+
+
+SUMO_CALL = re.compile(r"\.(vehicle|vehicletype|simulation|person|edge|lane|route|trafficlight|"
+                       r"gui|polygon|junction)\.(get|set|add|remove|subscribe|unsubscribe|move|"
+                       r"copy|slowDown|change)\w*\(|\.simulationStep\(")
+
+
+def test_sumo_is_called_only_from_the_sumo_package() -> None:
+    """Only lexsumo/sumo/ talks to SUMO: no TraCI-style call chains anywhere else."""
+    offenders = []
+    for path in PKG.rglob("*.py"):
+        rel = path.relative_to(PKG)
+        if rel.parts[0] == "sumo":
+            continue
+        for i, line in enumerate(path.read_text().splitlines(), 1):
+            if SUMO_CALL.search(line.split("#")[0]):
+                offenders.append(f"{rel}:{i}")
+    assert not offenders, "SUMO called outside lexsumo/sumo/: " + ", ".join(offenders)

@@ -45,9 +45,9 @@ TARGETS = {"distance_ratio": 0.9, "offroad_share": 0.02, "max_stop_s": 10.0}
 
 def game_dir() -> Path:
     """The wheel's ``tools/game`` folder."""
-    import sumo
+    from lexsumo.sumo.session import sumo_home
 
-    return Path(sumo.SUMO_HOME) / "tools" / "game"
+    return sumo_home() / "tools" / "game"
 
 
 def source_config(network: str) -> Path | None:

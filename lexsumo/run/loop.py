@@ -34,8 +34,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from lexsumo.run.records import summarise, versions, write_run_json, write_steps
-from lexsumo.run.spec import AUTO_SEARCH_S, RunSpec, pick_auto_ego, require_present
+from lexsumo.run.spec import AUTO_SEARCH_S, RunSpec
 from lexsumo.schema import STATUS_FAILED, STATUS_OK, SUMO_METHOD, RunRecord
+from lexsumo.sumo.vehicles import expected_vehicles, insert_ego, pick_auto_ego, require_present
 
 if TYPE_CHECKING:
     from lexsumo.driving.planner import PlannerConfig
@@ -100,23 +101,6 @@ def _unpack(rec: Any) -> tuple[dict[str, Any], float, float, bool]:
     return rec.row(), rec.timing.perceive_ms, rec.timing.actuate_ms, bool(rec.planned)
 
 
-def _insert_ego(sumo: Any, spec: RunSpec) -> None:
-    ins = spec.insert
-    assert ins is not None
-    tid = "lexsumo_ego_type"
-    sumo.vehicletype.copy("DEFAULT_VEHTYPE", tid)
-    sumo.vehicletype.setVehicleClass(tid, ins["vtype"])
-    sumo.vehicletype.setLength(tid, float(ins["length"]))
-    sumo.vehicletype.setWidth(tid, float(ins["width"]))
-    sumo.vehicletype.setSpeedFactor(tid, 1.0)
-    sumo.vehicletype.setSpeedDeviation(tid, 0.0)
-    rid = f"lexsumo_route_{spec.ego_id}"
-    sumo.route.add(rid, ins["route"])
-    sumo.vehicle.add(spec.ego_id, rid, typeID=tid, depart=f"{ins['depart']:g}",
-                     departLane=str(int(ins["depart_lane"])),
-                     departPos=f"{ins['depart_pos']:g}", departSpeed=f"{ins['depart_speed']:g}")
-
-
 def _sumo_args(spec: RunSpec, out: Path, gui: bool, fcd: str
                ) -> tuple[list[str], dict[str, Path]]:
     """SUMO's command line (without the binary) and the output files lexsumo reads.
@@ -156,7 +140,7 @@ def _auto_ego(sumo: Any, spec: RunSpec, t: float) -> str:
     """``--ego auto``: a passenger car departing after ``spec.begin``, "" while none has."""
     vid = pick_auto_ego(sumo) if t >= spec.begin - 1e-9 else ""
     if not vid and (t > spec.begin + AUTO_SEARCH_S
-                    or sumo.simulation.getMinExpectedNumber() <= 0):
+                    or expected_vehicles(sumo) <= 0):
         raise ValueError(f"--ego auto: no passenger car departs after t={spec.begin:g} s")
     return vid
 
@@ -166,9 +150,9 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
            ctrl_kwargs: dict[str, Any] | None = None) -> None:
     """Step SUMO until the run ends, filling ``res``; run failures are recorded in
     ``res``, a ValueError (bad input only seen while running) propagates."""
-    from lexsumo.run.outputs import ego_vtype
     from lexsumo.sumo.controller import EgoController, EgoFault
     from lexsumo.sumo.session import sumo_errors
+    from lexsumo.sumo.vehicles import ego_vtype
 
     sumo, errors = session.module, session.error_types()
 
@@ -287,7 +271,7 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
     try:
         session.start()
         if spec.insert is not None:
-            _insert_ego(session.module, spec)
+            insert_ego(session.module, spec.ego_id, spec.insert)
         bar = _progress_bar(spec, progress and not quiet)
         _drive(session, spec, planner, res, replan_every, hook, bar, ctrl_kwargs)
     except ValueError:

@@ -98,18 +98,6 @@ def filter_fcd(raw: Path, dest: Path, ego: str) -> None:
     raw.unlink(missing_ok=True)
 
 
-def ego_vtype(sumo: Any, ego: str) -> dict[str, str] | None:
-    """The ego's vType attributes read from the running SUMO (None if it is gone)."""
-    try:
-        tid = sumo.vehicle.getTypeID(ego)
-        vt = sumo.vehicletype
-        return {"id": tid, "vClass": vt.getVehicleClass(tid), "length": f"{vt.getLength(tid):g}",
-                "width": f"{vt.getWidth(tid):g}", "minGap": f"{vt.getMinGap(tid):g}",
-                "maxSpeed": f"{vt.getMaxSpeed(tid):g}"}
-    except Exception:  # noqa: BLE001 - the ego left the simulation
-        return None
-
-
 def write_vtype(path: Path, attrs: dict[str, str]) -> None:
     """``ego.vtype.add.xml``: one ``<vType>`` in an ``<additional>`` file."""
     root = ET.Element("additional")

@@ -1,7 +1,7 @@
 """RunSpec: everything one closed-loop run needs, from a scenario or a .sumocfg.
 
 ``spec_from_scenario`` and ``spec_from_sumocfg`` build it (all input checked there);
-``pick_auto_ego`` and ``require_present`` choose and check the ego during the run
+``lexsumo.sumo.vehicles`` picks and checks the ego during the run
 (``--ego auto`` / an id). No SUMO import here: the .sumocfg is read by
 ``lexsumo.sumo.config`` (lazily) and the helpers take the running ``sumo`` module.
 """
@@ -228,6 +228,10 @@ def _check_inputs(cfg: Path, conf: Any, begin: float) -> None:
                          f"({conf.end:g} s, {cfg}); choose an earlier --begin")
 
 
+#: the rulebook of ``-c`` runs when the user names none (docs/RULES.md)
+SUMOCFG_RULEBOOK = "traffic"
+
+
 def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 0.0,
                       duration: float = 60.0, method: str | None = None, seed: int | None = None,
                       planner: PlannerConfig | dict[str, Any] | None = None,
@@ -267,6 +271,8 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
     else:
         table = dict(planner or {})
         table, radius, ego = sumocfg_overrides(dict(overrides or {}), table, radius, ego)
+        if "rules" not in table and "rulebook" not in table:
+            table["rulebook"] = SUMOCFG_RULEBOOK  # real junctions: the traffic rulebook
         try:
             config = PlannerConfig.from_dict(table)
         except (TypeError, ValueError) as exc:
@@ -297,38 +303,3 @@ def spec_from_sumocfg(cfg: str | os.PathLike, ego: str = "auto", begin: float = 
 
 
 SUMO_DEFAULT_SEED = 23423  # SUMO's --seed default
-
-AUTO_CLEARANCE = 15.0  # m: `--ego auto` skips cars departing next to another vehicle
-
-
-def pick_auto_ego(sumo: Any) -> str:
-    """A passenger car (vClass passenger, length <= 6 m) among the vehicles just departed,
-    with no other vehicle within AUTO_CLEARANCE m on its edge (a car inserted beside
-    another would start the run inside a near-collision)."""
-    for vid in sorted(sumo.simulation.getDepartedIDList()):
-        try:
-            if (sumo.vehicle.getVehicleClass(vid) != "passenger"
-                    or sumo.vehicle.getLength(vid) > 6.0):
-                continue
-            x, y = sumo.vehicle.getPosition(vid)
-            others = [o for o in sumo.edge.getLastStepVehicleIDs(sumo.vehicle.getRoadID(vid))
-                      if o != vid]
-            if all(math.dist((x, y), sumo.vehicle.getPosition(o)) > AUTO_CLEARANCE
-                   for o in others):
-                return vid
-        except Exception:  # noqa: BLE001 - vanished within the step
-            continue
-    return ""
-
-
-def require_present(sumo: Any, ego_id: str, t: float) -> None:
-    """Raise a one-line ValueError unless ``ego_id`` is on the road at ``t``."""
-    if ego_id in sumo.vehicle.getIDList():
-        return
-    try:
-        sumo.vehicle.getRoute(ego_id)  # known to SUMO but not on the road
-    except Exception:  # noqa: BLE001
-        raise ValueError(f"--ego: unknown vehicle id {ego_id!r} (not in the simulation at "
-                         f"t={t:g} s)") from None
-    raise ValueError(f"--ego: vehicle {ego_id!r} has not departed yet at t={t:g} s "
-                     f"(use --begin to take it over later, or --ego auto)")

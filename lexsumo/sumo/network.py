@@ -14,6 +14,7 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -67,6 +68,12 @@ class NetworkGeometry:
         self.crossings: dict[str, tuple[np.ndarray, float]] = {}  # lane id -> (shape, width)
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
         self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
+        self._read_lanes(net)
+        self._read_connections(net)
+        self._build_grid()
+
+    def _read_lanes(self, net: Any) -> None:
+        """Lanes of every edge (internal ones included), crossings and walking areas."""
         for edge in net.getEdges(withInternal=True):
             eid = edge.getID()
             func = edge.getFunction()
@@ -94,6 +101,9 @@ class NetworkGeometry:
                 self.edge_lanes[eid].append(len(self.lanes))
                 self.lanes.append(lg)
             self.edge_allowed[eid] = frozenset(allowed_e)
+
+    def _read_connections(self, net: Any) -> None:
+        """Successor edges, the internal lanes between two edges, lanes feeding them."""
         for edge in net.getEdges(withInternal=False):
             eid = edge.getID()
             if eid not in self.edge_lanes:
@@ -126,7 +136,6 @@ class NetworkGeometry:
                         via = nxt_via
                 self._via[(eid, tid)] = vias
             self.edge_next[eid] = nxt
-        self._build_grid()
 
     # ------------------------------------------------------------------ spatial
     def _build_grid(self) -> None:

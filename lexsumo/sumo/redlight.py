@@ -41,7 +41,7 @@ class SignalWatch:
     """Hook logging the ego's stop-line crossings; ``ego_id`` "" = the ``--ego auto`` car.
 
     With ``ego_id == ""`` it picks the ego as the run loop does
-    (``lexsumo.run.spec.pick_auto_ego`` at the same step, from ``begin`` on).
+    (``lexsumo.sumo.vehicles.pick_auto_ego`` at the same step, from ``begin`` on).
     """
 
     ego_id: str = ""
@@ -53,7 +53,7 @@ class SignalWatch:
         if not self.ego_id:
             if t < self.begin - 1e-9:
                 return
-            from lexsumo.run.spec import pick_auto_ego
+            from lexsumo.sumo.vehicles import pick_auto_ego
 
             self.ego_id = pick_auto_ego(sumo)
             return
