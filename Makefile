@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 BASE := $(VENV)/.installed-base
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench figures networks clean
+.PHONY: demo test sysdeps lint bench figures networks clean
 
 $(BASE): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -22,7 +22,15 @@ demo: $(BASE)
 	$(BIN)/lexsumo run scenarios/jaywalker_infeasible.toml --method time-scale --out out/demo
 	$(BIN)/lexsumo report out/demo -o out/demo/report.html
 
-test: $(STAMP)
+# system packages the suite needs: Debian's chromium (report browser test), xvfb (sumo-gui test)
+sysdeps:
+	@if [ ! -x /usr/bin/chromium ] || ! command -v Xvfb >/dev/null; then \
+	  if command -v apt-get >/dev/null && [ "$$(id -u)" = 0 ]; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium xvfb; \
+	  else echo "make test needs chromium and xvfb: apt-get install chromium xvfb" >&2; exit 1; fi; \
+	fi
+
+test: $(STAMP) sysdeps
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
