@@ -7,6 +7,10 @@ warm-up plan) and the share of steps whose plan has the minimum rank found by a 
 search over the inputs (``offline.dense_min_rank``). A last row times ``time-scale`` with
 one start on the jaywalker scene padded with 15 further agents (16 in all).
 
+First, ``planner_speed.speed_rows``: the fast evaluation beside the reference
+(``Planner(hoist=False)``) side by side at 16 and 32 agents, 1 and 8 starts, with the
+compiled solve's flop count and the measured matmul rate (rows under ``"speed"``).
+
 Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share,
 cpu_median_ms`` (process CPU time per plan, 16-agent row only: the machine is shared, so
 wall time alone is noisy; None elsewhere).
@@ -58,7 +62,10 @@ def _row(method: str, case: str, starts: int, agents: int, ms: np.ndarray,
 def main(args: Any) -> int:
     quick = bool(getattr(args, "quick", False))
     duration = 3.0 if quick else None
-    rows = []
+    from lexsumo.bench.planner_speed import sixteen_agent_scene, speed_rows
+
+    speed = speed_rows(sixteen_agent_scene(), reps=10 if quick else 30)
+    rows: list[dict[str, Any]] = []
     for method in METHODS:
         planner = Planner(case_planner_config(method))
         for name in CASES:
@@ -87,7 +94,7 @@ def main(args: Any) -> int:
     print(_fmt(rows[-1]), flush=True)
     if getattr(args, "json", None):
         with open(args.json, "w") as fh:
-            json.dump(rows, fh, indent=1)
+            json.dump({"speed": speed, "cases": rows}, fh, indent=1)
     return 0
 
 
