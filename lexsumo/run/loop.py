@@ -26,6 +26,7 @@ run.json exists.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 import time
@@ -260,8 +261,13 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
     out = check_out_dir(out_dir)
     ctrl_kwargs = _ctrl_kwargs(gui_delay_ms)
     args, files = _sumo_args(spec, out, gui, fcd)  # checks before anything is written
-    planner = get_planner(spec.planner) if planner is None else _reset(planner)
+    given = planner is not None
+    planner = _reset(planner) if given else get_planner(spec.planner)
     rule_names = tuple(planner.rule_names)
+    if not given and spec.insert is None:
+        # a demand ego (.sumocfg): the controller builds the planner at takeover with
+        # the vehicle parameters of the ego's SUMO vType (bus, truck, ...)
+        planner = spec.planner
     out.mkdir(parents=True, exist_ok=True)
     for stale in ("run.json", "steps.parquet"):
         (out / stale).unlink(missing_ok=True)
@@ -291,6 +297,9 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
              "replan_every": ctrl.replan_every if ctrl is not None else replan_every,
              "planner": spec.planner_table, "network": str(spec.network),
              "sumo_command": [sumo_binary("sumo-gui" if gui else "sumo"), *session.started_args]}
+    if ctrl is not None and ctrl.active:  # the ego's vehicle model as planned (SI units)
+        extra["vehicle"] = dataclasses.asdict(ctrl.params)
+        extra["substeps"] = int(ctrl.substeps)
     compile_s = getattr(ctrl, "compile_s", None)
     if isinstance(compile_s, int | float):
         extra["compile_s"] = float(compile_s)

@@ -104,3 +104,21 @@ def test_bicycle_cannot_be_taken_over(tmp_path: Path) -> None:
         with pytest.raises(ValueError, match=r"^ego 'cyclist' is a 'bicycle' \(vType 'bike'\)"
                                              r": lexsumo plans road vehicles: passenger, "):
             ctrl.step()
+
+
+def test_sumocfg_run_plans_a_bus_with_its_vtype(tmp_path: Path) -> None:
+    """`lexsumo run -c` on a demand bus: the planner's vehicle is the bus's vType."""
+    from lexsumo.run.api import run_sumocfg
+
+    rou = tmp_path / "vtypes.rou.xml"
+    rou.write_text(ROUTES)
+    cfg = tmp_path / "bus.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{STRAIGHT}"/>'
+                   f'<route-files value="{rou}"/></input>'
+                   '<time><step-length value="0.1"/></time></configuration>')
+    res = run_sumocfg(cfg, ego="bus", duration=2.0, method="time-scale",
+                      planner={"starts": 1}, out_dir=tmp_path / "out")
+    assert res["status"] == "ok", res["error"]
+    veh = res["vehicle"]
+    assert (veh["length"], veh["width"], veh["v_max"]) == (12.0, 2.55, 22.0)
+    assert res["summary"]["steps"] >= 19
