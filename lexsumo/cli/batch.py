@@ -1,5 +1,5 @@
-"""``lexsumo batch SPEC.toml --out DIR [--workers N] [--backend local|ray] [--address HOST:PORT]
-[--resume]``: run a batch spec (see ``lexsumo.batch.spec``) and print a summary.
+"""``lexsumo batch SPEC.toml --out DIR [--workers N] [--backend local|ray] [--address HOST:PORT
+| --local-nodes N] [--resume]``: run a batch spec (see ``lexsumo.batch.spec``) and print a summary.
 
 A run function other than the default (the spec's ``runner`` or ``--runner``) runs
 arbitrary code: it needs ``--allow-runner`` (or ``allow_runner = true`` in the spec).
@@ -32,7 +32,8 @@ def _positive_int(text: str) -> int:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register ``lexsumo batch``."""
     p = sub.add_parser("batch", help="run scenarios x methods x seeds (local processes or Ray)",
-                       description=__doc__.splitlines()[0])
+                       description="Run a batch spec (scenarios x methods x seeds) on local "
+                                   "worker processes or a Ray cluster and print a summary.")
     p.add_argument("spec", metavar="SPEC.toml", help="batch spec file")
     p.add_argument("--out", "-o", required=True, metavar="DIR", help="batch output directory")
     p.add_argument("--workers", type=_positive_int, default=None,
@@ -40,6 +41,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--backend", choices=("local", "ray"), default="local")
     p.add_argument("--address", metavar="HOST:PORT", default=None,
                    help="Ray cluster to submit to (default: start a local one)")
+    p.add_argument("--local-nodes", type=_positive_int, default=None, metavar="N",
+                   help="with --backend ray: start an N-node Ray cluster on loopback for this "
+                        "batch (1 CPU per node; lexsumo.batch.cluster)")
     p.add_argument("--resume", action="store_true",
                    help="skip complete runs in DIR, redo incomplete ones")
     p.add_argument("--retry-failed", action="store_true",
@@ -59,6 +63,17 @@ def _sigterm(signum: int, frame: Any) -> None:
     raise KeyboardInterrupt
 
 
+def _cluster(nodes: int | None) -> Any:
+    """A LocalCluster of ``nodes`` nodes (its address), or a context yielding None."""
+    import contextlib
+
+    if not nodes:
+        return contextlib.nullcontext(None)
+    from lexsumo.batch.cluster import LocalCluster
+
+    return LocalCluster(nodes=nodes, cpus_per_node=1)
+
+
 def batch_command(args: argparse.Namespace) -> int:
     """Run the batch; see the module docstring for the exit status."""
     from lexsumo.batch.runner import run_batch
@@ -66,6 +81,8 @@ def batch_command(args: argparse.Namespace) -> int:
 
     if args.address and args.backend != "ray":
         raise ValueError("--address: only with --backend ray")
+    if args.local_nodes and (args.backend != "ray" or args.address):
+        raise ValueError("--local-nodes: only with --backend ray and without --address")
     if args.retry_failed and not args.resume:
         raise ValueError("--retry-failed: only with --resume")
     if args.runner and not args.allow_runner:
@@ -76,10 +93,11 @@ def batch_command(args: argparse.Namespace) -> int:
     spec = load_spec(args.spec, allow_runner=args.allow_runner)
     old = signal.signal(signal.SIGTERM, _sigterm)
     try:
-        res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
-                        address=args.address, resume=args.resume, runner=args.runner,
-                        progress=not args.no_progress, retry_failed=args.retry_failed,
-                        isolate=not args.reuse_workers)
+        with _cluster(args.local_nodes) as address:
+            res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
+                            address=address or args.address, resume=args.resume,
+                            runner=args.runner, progress=not args.no_progress,
+                            retry_failed=args.retry_failed, isolate=not args.reuse_workers)
     finally:
         signal.signal(signal.SIGTERM, old)
     print(res.summary())

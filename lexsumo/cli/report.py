@@ -22,8 +22,11 @@ from lexsumo.schema import BASE_COLUMNS
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register ``lexsumo report``."""
-    p = sub.add_parser("report", help="HTML/Markdown/CSV statistics report of runs",
-                       description=__doc__.splitlines()[0])
+    p = sub.add_parser("report", help="HTML/Markdown/CSV report of a batch directory or one "
+                                      "run directory",
+                       description="Report of a batch directory (or one run directory): a "
+                                   "self-contained HTML page (figures, interactive map and time "
+                                   "series), Markdown and CSV tables.")
     p.add_argument("dir", metavar="DIR", help="a run directory or a batch directory")
     p.add_argument("-o", "--out", default="report.html", metavar="FILE.html",
                    help="HTML file to write (report.md and report_*.csv go next to it)")
