@@ -1,22 +1,18 @@
-"""The same 8-run batch on a real Ray cluster started on loopback gives identical results.
+"""The same 8-run batch on a real two-node Ray cluster on loopback gives identical results.
 
-The cluster is started with ``ray start --head --block`` bound to 127.0.0.1 and stopped
-by terminating that process (and its process group) - not ``ray stop``, which would end
-every Ray instance of the machine's user.
+The cluster (``lexsumo.batch.cluster.LocalCluster``) is one ``ray start --block`` process
+per node on 127.0.0.2, stopped by terminating those processes (and their process groups),
+not ``ray stop``, which would end every Ray instance of the machine's user.
 """
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 import secrets
-import signal
 import socket
 import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -37,50 +33,22 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _wait_for_port(port: int, proc: subprocess.Popen, timeout: float) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError(f"ray start exited with {proc.returncode}")
-        with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                return
-        time.sleep(0.2)
-    raise RuntimeError(f"Ray GCS did not listen on 127.0.0.1:{port} within {timeout} s")
-
-
 def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     env["RAY_USAGE_STATS_ENABLED"] = "0"
     env["RAY_AUTH_TOKEN"] = TOKEN
-    # keep every address on loopback: Ray otherwise swaps 127.0.0.1 for the node's IP
-    # and its GCS listens on all interfaces
-    env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
     return env
 
 
 @pytest.fixture(scope="module")
 def ray_cluster():
-    port = _free_port()
-    temp = tempfile.mkdtemp(prefix="lxray")
-    env = _env()
-    cmd = [str(VENV_BIN / "ray"), "start", "--head", "--block", "--node-ip-address=127.0.0.1",
-           f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
-           "--disable-usage-stats", f"--temp-dir={temp}",
-           f"--ray-client-server-port={_free_port()}"]
-    proc = subprocess.Popen(cmd, env=env, start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    try:
-        _wait_for_port(port, proc, 60)
-        yield f"127.0.0.1:{port}"
-    finally:
-        proc.send_signal(signal.SIGTERM)  # ray start --block then stops its processes
-        with contextlib.suppress(subprocess.TimeoutExpired):
-            proc.wait(timeout=30)
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(proc.pid, signal.SIGKILL)  # anything of ours left in the group
-        proc.wait()
+    """Two Ray nodes (1 CPU each) on loopback, as `lexsumo batch --local-nodes 2` starts."""
+    from lexsumo.batch.cluster import LocalCluster
+
+    os.environ["RAY_AUTH_TOKEN"] = TOKEN  # the cluster's nodes inherit it
+    with LocalCluster(nodes=2, cpus_per_node=1) as address:
+        yield address
 
 
 def test_ray_batch_gives_the_local_results(ray_cluster, tmp_path):
@@ -108,6 +76,7 @@ def test_ray_batch_gives_the_local_results(ray_cluster, tmp_path):
     assert len(driver_pids) >= 1
     manifest = json.loads((out / "batch.json").read_text())
     assert manifest["backend"] == "ray" and manifest["address"] == ray_cluster
+    assert ray_cluster.startswith("127."), "the test cluster stays on loopback"
     assert manifest["counts"] == {"ok": 8}
 
 
