@@ -45,12 +45,12 @@ from lexsumo.driving.dynamics import (
     input_bounds,
     rollout_fine,
     rollout_vec,
-    step_np,
 )
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
 from lexsumo.driving.rules.geometry import lane_frame, split_rule
 from lexsumo.driving.scene import Scene
 from lexsumo.driving.scene_checks import check_scene
+from lexsumo.driving.starts import follow_lane
 
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
@@ -120,38 +120,7 @@ def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
     xy_all = np.asarray(scene.lane_xy, np.float64)
     dist0 = np.where(sel, np.min(np.linalg.norm(xy_all, axis=-1), axis=1), np.inf)
     lane = int(np.argmin(dist0))
-    xy = xy_all[lane]
-    seg = np.diff(xy, axis=0)
-    seg_len = np.linalg.norm(seg, axis=1)
-    if seg_len.sum() <= 1e-6:
-        return brake
-    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
-    v_target = min(float(np.asarray(scene.lane_speed)[lane]), p.v_max)
-    s = np.array([0.0, 0.0, 0.0, float(np.asarray(scene.ego_v))])
-    u = []
-    for _ in range(steps):
-        q = s[:2] - xy[:-1]
-        t = np.clip(np.sum(q * seg, axis=1) / np.maximum(seg_len**2, 1e-12), 0.0, 1.0)
-        d = np.linalg.norm(q - t[:, None] * seg, axis=1)
-        j = int(np.argmin(d))
-        s_target = cum[j] + t[j] * seg_len[j] + max(lookahead_min, s[3] * lookahead_s)
-        if s_target <= cum[-1]:
-            target = np.array([np.interp(s_target, cum, xy[:, 0]),
-                               np.interp(s_target, cum, xy[:, 1])])
-        else:  # beyond the lane's end: extend its last segment
-            last = seg[-1] / max(seg_len[-1], 1e-12)
-            target = xy[-1] + (s_target - cum[-1]) * last
-        rel = target - s[:2]
-        ld = max(float(np.hypot(*rel)), 1e-6)
-        alpha = np.arctan2(rel[1], rel[0]) - s[2]
-        kappa = 2.0 * np.sin(alpha) / ld
-        beta = np.arcsin(np.clip(kappa * p.l_r, -1.0, 1.0))
-        delta = float(np.clip(np.arctan(np.tan(beta) * (p.l_f + p.l_r) / p.l_r),
-                              -p.delta_max, p.delta_max))
-        a = float(np.clip((v_target - s[3]) / (steps * dt), p.a_min, p.a_max))
-        u.extend([a, delta])
-        s = step_np(s, a, delta, dt, p, libm=False)
-    return np.asarray(u, np.float64)
+    return follow_lane(scene, lane, dt, steps, p, lookahead_s, lookahead_min)
 
 
 def _import_rule_modules(mods: tuple[str, ...]) -> None:

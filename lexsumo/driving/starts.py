@@ -67,9 +67,10 @@ def follow_lane(scene: Scene, lane: int, dt: float, steps: int, p: VehicleParams
         if s_t <= cum[-1]:
             target = np.array([np.interp(s_t, cum, xy[:, 0]), np.interp(s_t, cum, xy[:, 1])])
         else:  # beyond the lane's end: extend its last segment
-            target = xy[-1] + (s_t - cum[-1]) * seg[-1] / max(seg_len[-1], 1e-12)
+            target = xy[-1] + (s_t - cum[-1]) * (seg[-1] / max(seg_len[-1], 1e-12))
         rel = target - s[:2]
-        kappa = 2.0 * np.sin(np.arctan2(rel[1], rel[0]) - s[2]) / max(np.hypot(*rel), 1e-6)
+        kappa = 2.0 * np.sin(np.arctan2(rel[1], rel[0]) - s[2]) / max(float(np.hypot(*rel)),
+                                                                       1e-6)
         beta = np.arcsin(np.clip(kappa * p.l_r, -1.0, 1.0))
         delta = float(np.clip(np.arctan(np.tan(beta) * (p.l_f + p.l_r) / p.l_r),
                               -p.delta_max, p.delta_max))
