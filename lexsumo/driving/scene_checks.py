@@ -54,16 +54,22 @@ _AGENT_KEYS = {"heading": (-HEADING_MAX, HEADING_MAX, False), "length": (0.0, SI
                "width": (0.0, SIZE_MAX, True), "mass": (0.0, MASS_MAX, True)}
 
 
+def _gather(items: list[Any], key: str) -> tuple[list[int], np.ndarray | None]:
+    """Indices of the items holding ``key`` and their values as one float array (None if
+    they do not form one)."""
+    idx = [i for i, it in enumerate(items) if key in it]
+    try:
+        return idx, np.asarray([items[i][key] for i in idx], dtype=np.float64)
+    except (TypeError, ValueError):
+        return idx, None
+
+
 def _column(items: list[Any], key: str, where: str, lo: float, hi: float,
             open_lo: bool) -> None:
     """Vectorised bounds of ``item[key]`` over the items that have it."""
-    idx = [i for i, it in enumerate(items) if key in it]
+    idx, v = _gather(items, key)
     if not idx:
         return
-    try:
-        v = np.asarray([items[i][key] for i in idx], dtype=np.float64)
-    except (TypeError, ValueError):
-        v = None
     if v is None or v.shape != (len(idx),):
         for i in idx:  # find the offending one
             _arr(items[i][key], f"{where}[{i}].{key}", ())
@@ -75,13 +81,9 @@ def _column(items: list[Any], key: str, where: str, lo: float, hi: float,
 
 
 def _vectors(items: list[Any], key: str, where: str, limit: float) -> None:
-    idx = [i for i, it in enumerate(items) if key in it]
+    idx, v = _gather(items, key)
     if not idx:
         return
-    try:
-        v = np.asarray([items[i][key] for i in idx], dtype=np.float64)
-    except (TypeError, ValueError):
-        v = None
     if v is None or v.shape != (len(idx), 2) or not np.isfinite(v).all() or (
             np.abs(v).max() > limit):
         for i in idx:
