@@ -205,6 +205,8 @@ class EgoController:
         self.route.project(np.array([st.x, st.y]), window=1e9)
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
                                      self.vclass)
+        # the traffic rulebook's traffic_light rule has the stop lines: no extra wall
+        self.perception.stop_walls = "traffic_light" not in self.rule_names
         self.perception.subscribe()
         self._compile(t)
         if not self.observe:

@@ -3,7 +3,7 @@ pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the eg
 
 * ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is drivable
   if the route continues from it, or if it can still be driven for ``CHANGE_RESERVE``
-  m before a lane change is needed.
+  m before a lane change is needed (the ego's own lane; ``ENTER_RESERVE`` to change into it).
 * ``stop_line_rows``: every lane of the approach to the next traffic light gets a stop
   line at its end with the state of its link towards the route (any red link when the
   route does not continue from it); active on red, or on yellow while a stop at
@@ -26,6 +26,7 @@ import numpy as np
 from lexsumo.sumo.network import NetworkGeometry, project
 
 CHANGE_RESERVE = 80.0  # m of a non-continuing lane that may still be used (overtaking)
+ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it
 COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
 ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
 CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
@@ -33,13 +34,22 @@ RED = ("r", "u")
 
 
 def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, bool]:
-    """Lane id -> drivable, for the lanes of the ego's current edge (getBestLanes)."""
+    """Lane id -> drivable, for the lanes of the ego's current edge (getBestLanes).
+
+    A lane the route continues from is drivable. One it does not continue from is
+    drivable while ``CHANGE_RESERVE`` m of it remain if the ego is on it (taken over
+    there, or moved onto it to avoid an obstacle), and only while ``ENTER_RESERVE`` m
+    remain for a lane change into it: entering such a lane shortly before the junction
+    (a turn lane beside a queue, the straight lane where a turn lane branches off) would
+    leave the ego there when the lane stops being drivable, to swerve back off-lane."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
+        cur = sumo.vehicle.getLaneID(ego_id)
     except Exception:  # noqa: BLE001 - off the road network (e.g. oncoming lane)
         return {}
-    return {b[0]: bool(b[4]) or float(b[1]) - pos > CHANGE_RESERVE for b in best}
+    return {b[0]: bool(b[4]) or float(b[1]) - pos > (
+        CHANGE_RESERVE if b[0] == cur else ENTER_RESERVE) for b in best}
 
 
 def _link_state(links: list, state: str, lane: str, to_edge: str | None) -> str:

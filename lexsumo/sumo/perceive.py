@@ -53,6 +53,7 @@ MASS_BY_VCLASS = {
 }
 DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
+JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
@@ -194,7 +195,10 @@ class Perception:
             s_c, _ = project(lane.shape, lane.s, xy)
             poly = crop_polyline(lane.shape, lane.s, s_c - back, s_c + fwd)
             c["xy"][row] = resample_polyline(poly, LANE_POINTS)
-            c["width"][row] = lane.width
+            # a junction's internal lanes lie inside its paved polygon (the Scene has no
+            # junction shape): widened, so a turn's polyline kinks do not make every
+            # motion from standstill leave the drivable area
+            c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
             c["ok"][row] = 1.0 if best.get(lane.id, idx[k] in self.ok_lanes) else 0.0
             c["speed"][row] = lane.speed
             c["mask"][row] = True
