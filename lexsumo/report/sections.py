@@ -105,6 +105,20 @@ def _traffic(c: Context) -> None:
     c.doc.para(f"Means over the runs (per run: the traffic CSV). Stopped: speed < "
                f"{traffic.STOP_SPEED:g} m/s; stops = transitions into it.")
     c.doc.table(traffic.group_traffic(t), "traffic")
+    base = c.S.baseline
+    k = traffic.baseline_traffic(t, base) if base else pd.DataFrame()
+    if len(k):
+        c.doc.para(f"Each measure minus the baseline '{base}' on the same seed (mean ± 95 % "
+                   "interval over the paired seeds); others_time_loss_s is what the ego "
+                   "cost the other vehicles against SUMO's own driver in its place.")
+        c.doc.table(pd.DataFrame({
+            "scenario": [group_label(a, b) for a, b in zip(k["scenario"], k["variant"],
+                                                           strict=True)],
+            "method": k["method"], "measure": k["measure"], "seeds": k["n_pairs"],
+            "method mean": k["method_mean"],
+            "baseline mean": k["baseline_mean"],
+            "difference": [pm(m, h) for m, h in zip(k["diff_mean"], k["diff_ci95"],
+                                                    strict=True)]}), "traffic-baseline")
 
 
 def _plan_time(c: Context) -> None:

@@ -125,8 +125,10 @@ def read_meta(run_dir: str | Path) -> dict[str, Any]:
         "path": str(d),
         "network": network_of(data, d),
         "compile_s": _num(data.get("compile_s")),
-        "tripinfo": {col: _num((data.get("tripinfo") or {}).get(key))
-                     for key, col in TRIPINFO.items()},
+        "tripinfo": {**{col: _num((data.get("tripinfo") or {}).get(key))
+                        for key, col in TRIPINFO.items()},
+                     "others_time_loss_s": _num((data.get("traffic") or {}).get(
+                         "others_time_loss_s"))},
     }
 
 

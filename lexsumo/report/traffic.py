@@ -3,7 +3,9 @@
 * :func:`run_traffic` - per run: ``distance_m`` (path length of x, y), ``mean_speed_m_s``,
   ``stops`` (transitions into speed < ``STOP_SPEED``), ``waiting_time_s`` (time below it),
   and from run.json's ``tripinfo`` (SUMO's tripinfo attributes) ``travel_time_s``,
-  ``time_loss_s`` when any run has them; ``compile_s`` when any run reports it.
+  ``time_loss_s`` when any run has them, ``others_time_loss_s`` (run.json ``traffic``: the
+  other vehicles' summed time loss); ``compile_s`` when any run reports it.
+* :func:`baseline_traffic` - each measure minus the baseline method's, paired by seed.
 * :func:`events` - collision events and signal/yield rule events (rules named like
   ``traffic_light``, ``red_light``, ``yield``): one row per maximal run of steps.
 """
@@ -15,14 +17,14 @@ import re
 import numpy as np
 import pandas as pd
 
-from lexsumo.report.stats import RUN, TOL
+from lexsumo.report.stats import RUN, TOL, mean_ci
 
 __all__ = ["STOP_SPEED", "SIGNAL_RULE", "run_traffic", "signal_rules", "events",
-           "group_traffic"]
+           "group_traffic", "baseline_traffic"]
 
 STOP_SPEED = 0.1  # m/s: below it the ego is stopped (SUMO's waiting threshold)
 SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield")
-TRIP_COLUMNS = ("travel_time_s", "time_loss_s")
+TRIP_COLUMNS = ("travel_time_s", "time_loss_s", "others_time_loss_s")
 MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s")
 
 
@@ -62,6 +64,33 @@ def group_traffic(traffic: pd.DataFrame) -> pd.DataFrame:
     cols = [c for c in traffic.columns if c not in RUN]
     g = traffic.groupby(["scenario", "variant", "method"], sort=True)
     return g[cols].mean().join(g.size().rename("runs")).reset_index()
+
+
+def baseline_traffic(traffic: pd.DataFrame, baseline: str) -> pd.DataFrame:
+    """Per scenario x variant x method (not ``baseline``) x traffic measure: the method's
+    value minus the baseline's on the same seed: n_pairs, method_mean, baseline_mean,
+    diff_mean, diff_ci95 (95 % t-interval over the pairs)."""
+    cols = ["scenario", "variant", "method", "measure", "n_pairs", "method_mean",
+            "baseline_mean", "diff_mean", "diff_ci95"]
+    measures = [c for c in (*MEASURES, *TRIP_COLUMNS) if c in traffic]
+    base = traffic[traffic["method"] == baseline]
+    if base.empty or not measures:
+        return pd.DataFrame(columns=cols)
+    keys = ["scenario", "variant", "seed"]
+    m = traffic[traffic["method"] != baseline].merge(
+        base[[*keys, *measures]], on=keys, how="inner", suffixes=("", "_base"))
+    rows = []
+    for (scn, var, meth), g in m.groupby(["scenario", "variant", "method"], sort=True):
+        for c in measures:
+            pair = g[[c, f"{c}_base"]].astype(float).dropna()
+            if pair.empty:
+                continue
+            mean, half, n = mean_ci((pair[c] - pair[f"{c}_base"]).to_numpy())
+            rows.append({"scenario": scn, "variant": var, "method": meth, "measure": c,
+                         "n_pairs": n, "method_mean": pair[c].mean(),
+                         "baseline_mean": pair[f"{c}_base"].mean(), "diff_mean": mean,
+                         "diff_ci95": half})
+    return pd.DataFrame(rows, columns=cols)
 
 
 def signal_rules(steps: pd.DataFrame, rules: list[str]) -> list[str]:

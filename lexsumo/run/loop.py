@@ -229,8 +229,15 @@ def _ctrl_kwargs(gui_delay_ms: float | None) -> dict[str, Any]:
 
 def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
                   ego: str) -> dict[str, Any]:
-    """After SUMO closed: fcd.xml filtered, ego.vtype.add.xml, the ego's tripinfo."""
-    from lexsumo.run.outputs import VTYPE_FILE, filter_fcd, read_tripinfo, write_vtype
+    """After SUMO closed: fcd.xml filtered, ego.vtype.add.xml, the ego's tripinfo, the
+    other vehicles' time loss."""
+    from lexsumo.run.outputs import (
+        VTYPE_FILE,
+        filter_fcd,
+        others_time_loss,
+        read_tripinfo,
+        write_vtype,
+    )
 
     if fcd == "ego" and "fcd_raw" in files:
         filter_fcd(files["fcd_raw"], out / "fcd.xml", ego)
@@ -240,6 +247,9 @@ def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
     trip = read_tripinfo(files["tripinfo"], ego)
     if trip is not None:
         extra["tripinfo"] = trip
+    others = others_time_loss(files["tripinfo"], ego)
+    if others is not None:
+        extra["traffic"] = others
     return extra
 
 

@@ -64,6 +64,26 @@ def read_tripinfo(path: Path, ego: str) -> dict[str, Any] | None:
     return None
 
 
+def others_time_loss(path: Path, ego: str) -> dict[str, Any] | None:
+    """What the run did to the traffic around the ego: over every other vehicle in SUMO's
+    tripinfo (arrived ones, and unfinished ones with ``write-unfinished``),
+    ``others_time_loss_s`` (sum of ``timeLoss``, s) and ``others_vehicles`` (count).
+    Compared with the same seed driven by SUMO's own driver (the report's baseline), the
+    difference is the time the ego cost the others. None if there is no tripinfo."""
+    if not Path(path).is_file():
+        return None
+    total, n = 0.0, 0
+    try:
+        for _, el in ET.iterparse(path):
+            if el.tag == "tripinfo" and el.get("id") != ego:
+                total += float(el.get("timeLoss", 0.0))
+                n += 1
+            el.clear()
+    except (ET.ParseError, ValueError):
+        return None
+    return {"others_time_loss_s": total, "others_vehicles": n}
+
+
 def _num(v: str) -> Any:
     try:
         return float(v)

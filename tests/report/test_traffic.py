@@ -106,3 +106,34 @@ def test_crop_box_keeps_a_swerve_visible_on_a_long_road():
     assert box[1] == pytest.approx(-5.6) and box[3] == pytest.approx(5.4)  # 4 m margin
     assert maps._stretched(box)
     assert not maps._stretched(maps.crop_box(np.array([0, 50]), np.array([0, 30])))
+
+
+def test_baseline_traffic_pairs_measures_by_seed() -> None:
+    """method - baseline per traffic measure, only on seeds both have, with a t-interval."""
+    import pandas as pd
+
+    from lexsumo.report.traffic import baseline_traffic
+
+    rows = []
+    for seed, (a, b) in enumerate([(10.0, 7.0), (12.0, 8.0), (11.0, 9.0)]):
+        rows.append({"run_id": f"p{seed}", "scenario": "s", "variant": "", "method": "plan",
+                     "seed": seed, "distance_m": a, "others_time_loss_s": 2.0 * a})
+        rows.append({"run_id": f"b{seed}", "scenario": "s", "variant": "", "method": "sumo",
+                     "seed": seed, "distance_m": b, "others_time_loss_s": 2.0 * b})
+    rows.append({"run_id": "p9", "scenario": "s", "variant": "", "method": "plan", "seed": 9,
+                 "distance_m": 100.0, "others_time_loss_s": 0.0})  # no baseline: unpaired
+    k = baseline_traffic(pd.DataFrame(rows), "sumo").set_index("measure")
+    assert k.loc["distance_m", "n_pairs"] == 3
+    assert k.loc["distance_m", "diff_mean"] == pytest.approx(3.0)  # (3 + 4 + 2) / 3
+    assert k.loc["others_time_loss_s", "diff_mean"] == pytest.approx(6.0)
+    assert k.loc["distance_m", "diff_ci95"] > 0
+
+
+def test_others_time_loss_sums_every_other_vehicle(tmp_path) -> None:
+    from lexsumo.run.outputs import others_time_loss
+
+    f = tmp_path / "tripinfo.xml"
+    f.write_text('<tripinfos><tripinfo id="ego" timeLoss="50"/><tripinfo id="a" timeLoss="1.5"/>'
+                 '<tripinfo id="b" timeLoss="2.25"/></tripinfos>')
+    assert others_time_loss(f, "ego") == {"others_time_loss_s": 3.75, "others_vehicles": 2}
+    assert others_time_loss(tmp_path / "missing.xml", "ego") is None
