@@ -9,7 +9,10 @@ one start on the jaywalker scene padded with 15 further agents (16 in all).
 
 First, ``planner_speed.speed_rows``: the fast evaluation beside the reference
 (``Planner(hoist=False)``) side by side at 16 and 32 agents, 1 and 8 starts, with the
-compiled solve's flop count and the measured matmul rate (rows under ``"speed"``).
+compiled solve's flop count and the measured matmul rate (rows under ``"speed"``);
+``cliff_rows``: the 16 -> 32 agent plan time before/after the avoid_collision fix
+(``"cliff"``); ``evaluate_motion_rows``: ms per ``Planner.evaluate_motion`` call on the
+16-agent scene before/after (``"evaluate_motion"``).
 
 Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share,
 cpu_median_ms`` (process CPU time per plan, 16-agent row only: the machine is shared, so
@@ -62,9 +65,16 @@ def _row(method: str, case: str, starts: int, agents: int, ms: np.ndarray,
 def main(args: Any) -> int:
     quick = bool(getattr(args, "quick", False))
     duration = 3.0 if quick else None
-    from lexsumo.bench.planner_speed import sixteen_agent_scene, speed_rows
+    from lexsumo.bench.planner_speed import (
+        cliff_rows,
+        evaluate_motion_rows,
+        sixteen_agent_scene,
+        speed_rows,
+    )
 
     speed = speed_rows(sixteen_agent_scene(), reps=10 if quick else 30)
+    cliff = cliff_rows(sixteen_agent_scene(), reps=10 if quick else 30)
+    evm = evaluate_motion_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     rows: list[dict[str, Any]] = []
     for method in METHODS:
         planner = Planner(case_planner_config(method))
@@ -94,7 +104,8 @@ def main(args: Any) -> int:
     print(_fmt(rows[-1]), flush=True)
     if getattr(args, "json", None):
         with open(args.json, "w") as fh:
-            json.dump({"speed": speed, "cases": rows}, fh, indent=1)
+            json.dump({"speed": speed, "cliff": cliff, "evaluate_motion": evm,
+                       "cases": rows}, fh, indent=1)
     return 0
 
 

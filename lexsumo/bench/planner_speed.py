@@ -2,19 +2,55 @@
 measured side by side in one process (interleaved repetitions, wall and process CPU
 time), at 16 and 32 agents with 1 and 8 starts, beside the flop count of the compiled
 solve (XLA cost analysis; loop bodies are counted once, not per iteration) and the
-machine's measured single-core float64 matmul rate."""
+machine's measured single-core float64 matmul rate.
+
+``cliff_rows``: the 16 -> 32 agent plan time with ``avoid_collision``'s disc pairs summed
+elementwise (now) beside the reduce over the (K, A, 3, 3) array it replaced
+(:func:`pre_fix_rules`, which XLA's CPU backend hands to a library kernel from 32
+agents on)."""
 
 from __future__ import annotations
 
+import contextlib
 import time
+from collections.abc import Iterator
 from typing import Any
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 
+import lexsumo.driving.rules.driving as _driving
+import lexsumo.driving.rules.geometry as _geometry
 from lexsumo.driving.cases import case_planner_config, perceive
 from lexsumo.driving.planner import Planner
+
+
+def _reduce_pairs(ego_c: Any, a_c: Any, reach: Any) -> Any:
+    """The disc-pair penetration as it was: one reduce over (K, A, ne, na)."""
+    dist = _geometry.safe_norm(ego_c[:, None, :, None, :] - a_c[:, :, None, :, :])
+    pen = jnp.maximum(0.0, reach[:, :, None, None] - dist)
+    return jnp.sum(pen * pen, axis=(2, 3))
+
+
+@contextlib.contextmanager
+def pre_fix_rules() -> Iterator[None]:
+    """Within the block, rules traced (a Planner's first plan/evaluation) use the reduce
+    formulations the cliff fix replaced (the disc pairs; ``jnp.sum`` over xy pairs,
+    ``jnp.min`` over lane segments)."""
+    saved = (_driving.disc_pair_penetration, _driving.dot2, _geometry.dot2,
+             _geometry.min_last)
+
+    def dot(a: Any, b: Any) -> Any:
+        return jnp.sum(a * b, axis=-1)
+
+    (_driving.disc_pair_penetration, _driving.dot2, _geometry.dot2,
+     _geometry.min_last) = _reduce_pairs, dot, dot, lambda x: jnp.min(x, axis=-1)
+    try:
+        yield
+    finally:
+        (_driving.disc_pair_penetration, _driving.dot2, _geometry.dot2,
+         _geometry.min_last) = saved
 
 
 def matmul_gflops(n: int = 256, reps: int = 20) -> float:
@@ -81,6 +117,73 @@ def speed_rows(base_scene: Any, reps: int = 20) -> list[dict[str, Any]]:
                              "flop_ms_at_peak": fl / (gf * 1e6), "matmul_gflops": gf,
                              "max_du": du, "rank": plans[v].rank})
                 print(_fmt(rows[-1]), flush=True)
+    return rows
+
+
+def cliff_rows(base_scene: Any, reps: int = 20, starts: int = 1) -> list[dict[str, Any]]:
+    """Rows ``agents, variant (pre-fix|now), median wall/cpu ms, ratio_32_16``: the fast
+    planner at 16 and 32 agents, compiled with and without :func:`pre_fix_rules`,
+    timed side by side (interleaved repetitions)."""
+    scenes = {16: base_scene, 32: widen_agents(base_scene, 32)}
+    ps, plans = {}, {}
+    for agents, scene in scenes.items():
+        for v in ("pre-fix", "now"):
+            p = Planner(case_planner_config("time-scale", starts=starts))
+            with pre_fix_rules() if v == "pre-fix" else contextlib.nullcontext():
+                plans[agents, v] = p.plan(scene)  # compiles
+            ps[agents, v] = p
+    t: dict[Any, tuple[list[float], list[float]]] = {k: ([], []) for k in ps}
+    for _ in range(reps):
+        for k, p in ps.items():
+            w0, c0 = time.perf_counter(), time.process_time()
+            p.plan(scenes[k[0]])
+            t[k][0].append((time.perf_counter() - w0) * 1e3)
+            t[k][1].append((time.process_time() - c0) * 1e3)
+    rows = []
+    for (agents, v), (wall, cpu) in t.items():
+        du = float(np.abs(plans[agents, v].u - plans[agents, "now"].u).max())
+        rows.append({"agents": agents, "starts": starts, "variant": v,
+                     "median_ms": float(np.median(wall)), "cpu_median_ms": float(np.median(cpu)),
+                     "ratio_32_16": float(np.median(t[32, v][0]) / np.median(t[16, v][0])),
+                     "cpu_ratio_32_16": float(np.median(t[32, v][1]) / np.median(t[16, v][1])),
+                     "max_du": du})
+        r = rows[-1]
+        print(f"cliff agents={agents:>2} starts={starts} {v:>7} median={r['median_ms']:7.2f} ms "
+              f"cpu={r['cpu_median_ms']:7.2f} ms 32/16={r['ratio_32_16']:.2f} "
+              f"(cpu {r['cpu_ratio_32_16']:.2f}) max|du| vs now={du:.1e}", flush=True)
+    return rows
+
+
+def evaluate_motion_rows(scene: Any, reps: int = 30, calls: int = 20) -> list[dict[str, Any]]:
+    """Rows ``variant, ms_per_call, cpu_ms_per_call, max_dv``: ``Planner.evaluate_motion``
+    on a 5-sample executed motion of the 16-agent ``scene``, side by side (interleaved):
+    ``before`` (validate + numpy lane window + jitted rules, rules compiled with
+    :func:`pre_fix_rules`), ``new-scene`` (a scene not seen before: one jitted call, as in
+    the ``sumo`` method) and ``after-plan`` (the scene :meth:`Planner.plan` just windowed)."""
+    motion = np.zeros((6, 4))
+    motion[:, 0], motion[:, 1], motion[:, 3] = np.linspace(0.0, 2.0, 6), 0.05, 10.0
+    old, new = (Planner(case_planner_config("time-scale", starts=1)) for _ in range(2))
+    with pre_fix_rules():
+        ref = old._evaluate_motion_host(scene, motion, 0.04)  # compiles
+    new.plan(scene)
+    fns = {"before": lambda: old._evaluate_motion_host(scene._replace(), motion, 0.04),
+           "new-scene": lambda: new.evaluate_motion(scene._replace(), motion, 0.04),
+           "after-plan": lambda: new.evaluate_motion(scene, motion, 0.04)}
+    dv = {k: max(abs(f()[n] - ref[n]) for n in ref) for k, f in fns.items()}
+    t: dict[str, tuple[list[float], list[float]]] = {k: ([], []) for k in fns}
+    for _ in range(reps):
+        for k, f in fns.items():
+            w0, c0 = time.perf_counter(), time.process_time()
+            for _ in range(calls):
+                f()
+            t[k][0].append((time.perf_counter() - w0) * 1e3 / calls)
+            t[k][1].append((time.process_time() - c0) * 1e3 / calls)
+    rows = []
+    for k, (wall, cpu) in t.items():
+        rows.append({"variant": k, "agents": 16, "ms_per_call": float(np.median(wall)),
+                     "cpu_ms_per_call": float(np.median(cpu)), "max_dv": float(dv[k])})
+        print(f"evaluate_motion agents=16 {k:>10} {rows[-1]['ms_per_call']:6.3f} ms/call "
+              f"cpu={rows[-1]['cpu_ms_per_call']:6.3f} ms max|dv|={dv[k]:.1e}", flush=True)
     return rows
 
 

@@ -47,7 +47,7 @@ from lexsumo.driving.dynamics import (
     rollout_vec,
 )
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
-from lexsumo.driving.rules.geometry import lane_frame, split_rule
+from lexsumo.driving.rules.geometry import lane_frame, split_rule, window_polylines
 from lexsumo.driving.scene import Scene
 from lexsumo.driving.scene_checks import check_scene
 from lexsumo.driving.starts import follow_lane
@@ -200,7 +200,13 @@ class Planner:
             jnp.stack([0.0, 0.0, 0.0, v0]), u, cfg.dt, cfg.vehicle, 1))
         self._eval = jax.jit(lambda st, tm, scene: jnp.stack(
             [f(st, tm, scene) for f in self._fns]))
+        # evaluate_motion on a new scene: the lane window and the rules in one jitted call
+        self._eval_motion = jax.jit(lambda st, tm, scene: self._eval(
+            st, tm, self._local_traced(scene)))
         self._prev_u: np.ndarray | None = None
+        # (scene, its lane-windowed local scene or None): the last scene validated, by
+        # identity (held, so its id is not reused); Scenes are immutable NamedTuples
+        self._seen: tuple[Scene, Scene | None] | None = None
 
     def _traj(self, u: Any, scene: Scene) -> Any:
         s0 = jnp.stack([0.0, 0.0, 0.0, jnp.asarray(scene.ego_v, jnp.float64)])
@@ -249,6 +255,25 @@ class Planner:
         reach = min(v0 * h + 0.5 * cfg.vehicle.a_max * h * h, cfg.vehicle.v_max * h)
         return window_lanes(scene, reach + cfg.vehicle.length + 10.0, cfg.lane_points)
 
+    def _local_traced(self, scene: Scene) -> Scene:
+        """:meth:`_local` in jax (inside a jitted function; the same values to rounding)."""
+        cfg = self.config
+        if cfg.lane_points == 0:
+            return scene
+        h, v0 = cfg.horizon, jnp.maximum(jnp.asarray(scene.ego_v, jnp.float64), 0.0)
+        reach = jnp.minimum(v0 * h + 0.5 * cfg.vehicle.a_max * h * h, cfg.vehicle.v_max * h)
+        xy = jnp.asarray(scene.lane_xy, jnp.float64)
+        return scene._replace(lane_xy=window_polylines(
+            xy, reach + cfg.vehicle.length + 10.0, cfg.lane_points))
+
+    def _checked_local(self, scene: Any) -> Scene:
+        """The validated, lane-windowed ``scene``, reused when it is the last one seen."""
+        if self._seen is not None and self._seen[0] is scene and self._seen[1] is not None:
+            return self._seen[1]
+        local = self._local(self._check_scene(scene))
+        self._seen = (scene, local)
+        return local
+
     def _violations_dict(self, v: np.ndarray) -> dict[str, float]:
         v = np.nan_to_num(np.asarray(v, float), nan=_FINITE_MAX, posinf=_FINITE_MAX)
         return {n: float(x) for n, x in zip(self.rule_names, v, strict=True)}
@@ -256,7 +281,7 @@ class Planner:
     def plan(self, scene: Scene) -> Plan:
         """Solve the rulebook on ``scene``; never NaN/inf (see the module doc)."""
         t0 = time.perf_counter()
-        scene = self._local(self._check_scene(scene))
+        scene = self._checked_local(scene)
         cfg, T = self.config, self.config.steps
         x0 = np.tile([cfg.vehicle.a_min, 0.0], T)
         if cfg.warm_start and self._prev_u is not None:
@@ -292,8 +317,16 @@ class Planner:
 
     def evaluate_motion(self, scene: Scene, states: Any, dt: float) -> dict[str, float]:
         """The rules on an executed local-frame motion ``states (K, 4)`` sampled every ``dt``
-        s from the scene's t = 0; rows 1.. are scored (row 0 is the state planned from)."""
-        scene = self._local(self._check_scene(scene))
+        s from the scene's t = 0; rows 1.. are scored (row 0 is the state planned from).
+
+        The scene is validated once (the last scene seen, by identity, is not checked
+        again); on a scene :meth:`plan` windowed the rules run on that window, else the
+        lane window and the rules are one jitted call."""
+        seen = self._seen is not None and self._seen[0] is scene
+        if not seen:
+            self._check_scene(scene)
+            self._seen = (scene, None)
+        local = self._seen[1] if self._seen is not None else None
         st = np.asarray(states, dtype=np.float64)
         if st.ndim != 2 or st.shape[1] != 4 or st.shape[0] < 1:
             raise ValueError(f"states: expected shape (K, 4) with K >= 1, got {st.shape}")
@@ -302,12 +335,23 @@ class Planner:
         times = np.arange(st.shape[0], dtype=np.float64) * dt
         if st.shape[0] > 1:
             st, times = st[1:], times[1:]
+        v = self._eval_motion(st, times, scene) if local is None else self._eval(st, times, local)
+        return self._violations_dict(np.asarray(v))
+
+    def _evaluate_motion_host(self, scene: Scene, states: Any, dt: float) -> dict[str, float]:
+        """The reference :meth:`evaluate_motion` (validate, numpy lane window, jitted rules
+        on every call), for the equivalence test and ``lexsumo bench planner``."""
+        scene = self._local(self._check_scene(scene))
+        st = np.asarray(states, dtype=np.float64)
+        times = np.arange(st.shape[0], dtype=np.float64) * dt
+        if st.shape[0] > 1:
+            st, times = st[1:], times[1:]
         return self._violations_dict(np.asarray(self._eval(st, times, scene)))
 
     def evaluate(self, scene: Scene, u: Any) -> dict[str, float]:
         """The violations of decision ``u (T, 2)`` (accel m/s², steer rad) on ``scene``:
         the same evaluation :meth:`plan` minimises (rollout, sampling, lane window)."""
-        scene = self._local(self._check_scene(scene))
+        scene = self._checked_local(scene)
         T = self.config.steps
         arr = np.asarray(u, dtype=np.float64)
         if arr.shape not in ((T, 2), (2 * T,)):

@@ -144,6 +144,12 @@ def test_evaluate_motion_scores_an_executed_step(planner: Planner) -> None:
         planner.evaluate_motion(scene, np.zeros((3, 3)), 0.1)
     with pytest.raises(ValueError, match="dt: expected"):
         planner.evaluate_motion(scene, ok, 0.0)
+    # a scene already seen is not checked again; any other scene is
+    with pytest.raises(ValueError, match="scene.agent_xy"):
+        planner.evaluate_motion(scene._replace(agent_xy=np.full((16, 2), np.inf)), ok, 0.1)
+    planner.plan(scene)
+    with pytest.raises(ValueError, match="scene.agent_xy"):
+        planner.plan(scene._replace(agent_xy=np.full((16, 2), np.inf)))
 
 
 def test_window_lanes_keeps_the_geometry_near_the_ego() -> None:

@@ -5,6 +5,7 @@ as the planner did before."""
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -71,3 +72,83 @@ def test_decisions_equal_the_reference(pair) -> None:
         if np.abs(pn.u - po.u).max() > 1e-9:  # reassociation changed the descent path
             for k, v in po.violations.items():
                 assert abs(pn.violations[k] - v) <= 1e-6 + 1e-3 * abs(v), k
+
+
+@pytest.mark.parametrize("footprint", ["discs", "capsule"])
+def test_collision_pairs_equal_the_reduce(footprint) -> None:
+    """avoid_collision's elementwise disc-pair sum and xy dot products (the 16 -> 32 agent
+    cliff fix) give the values of the reduce formulations they replaced."""
+    from lexsumo.bench.planner_speed import pre_fix_rules, widen_agents
+    from lexsumo.core.rulebook import get_rule
+
+    fn = get_rule("avoid_collision", footprint=footprint).fn
+    times = jnp.arange(1, 16, dtype=jnp.float64) * 0.2
+    rng = np.random.default_rng(11)
+    for n, scene in enumerate(_random_scenes(2)):
+        scene = widen_agents(scene, 32) if n else scene
+        with pre_fix_rules():
+            old = jax.jit(fn)
+            states = jnp.asarray(np.column_stack([
+                rng.uniform(0, 40, 15), rng.uniform(-3, 3, 15), rng.uniform(-0.5, 0.5, 15),
+                rng.uniform(0, 15, 15)]))
+            a = float(old(states, times, scene))
+        b = float(jax.jit(fn)(states, times, scene))
+        assert a > 0 or n == 0
+        np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
+
+
+def test_traced_lane_window_equals_window_lanes() -> None:
+    from lexsumo.driving.planner import window_lanes
+    from lexsumo.driving.rules.geometry import window_polylines
+
+    win = jax.jit(window_polylines, static_argnums=2)
+    rng = np.random.default_rng(5)
+    scenes = _scenes()
+    for _ in range(20):  # curved polylines of uneven spacing, a degenerate (padded) lane
+        ang = np.cumsum(rng.normal(0, 0.2, (8, 24)), axis=1)
+        step = rng.uniform(0, 5, (8, 24))
+        xy = np.cumsum(np.stack([np.cos(ang) * step, np.sin(ang) * step], -1), axis=1)
+        xy = xy - rng.uniform(0, 50, (8, 1, 2))
+        xy[0] = 0.0
+        scenes.append(scenes[0]._replace(lane_xy=xy))
+    for scene in scenes:
+        for radius in (5.0, 30.0, 80.0, 500.0):
+            np.testing.assert_allclose(win(jnp.asarray(scene.lane_xy), radius, 16),
+                                       window_lanes(scene, radius, 16).lane_xy,
+                                       rtol=0, atol=1e-11)
+
+
+@pytest.mark.parametrize("book", BOOKS)
+def test_evaluate_motion_equals_the_host_path(book) -> None:
+    """One jitted call (a new scene), the window plan() made (the same scene) and a
+    repeated call give the values of the former path (validate, numpy window, rules
+    compiled before the cliff fix)."""
+    from lexsumo.bench.planner_speed import pre_fix_rules, widen_agents
+
+    cfg = {"rulebook": book, "starts": 2}
+    old, new = Planner(cfg), Planner(cfg)
+    rng = np.random.default_rng(2)
+    scenes = _scenes()
+    scenes[-1] = widen_agents(scenes[-1], 32)
+    checked = set()
+    for scene in scenes:
+        t = np.linspace(0.0, 0.5, 6)
+        for _ in range(3):
+            y0, v = rng.uniform(-3, 3), rng.uniform(0, 15)
+            st = np.stack([v * t, y0 + 0 * t, rng.uniform(-0.3, 0.3) + 0 * t, v + 0 * t], 1)
+            with pre_fix_rules():
+                ref = old._evaluate_motion_host(scene, st, 0.1)
+            fresh = new.evaluate_motion(scene._replace(), st, 0.1)
+            again = new.evaluate_motion(scene, st, 0.1)
+            for got in (fresh, again):
+                for k, val in ref.items():
+                    assert abs(got[k] - val) <= 1e-12 + 1e-12 * abs(val), (k, got[k], val)
+                    checked |= {k} if val > 0 else set()
+    scene = scenes[0]  # the window plan() made (one compile: 16 agents)
+    with pre_fix_rules():
+        ref = old._evaluate_motion_host(scene, st, 0.1)
+    new.plan(scene)
+    after = new.evaluate_motion(scene, st, 0.1)
+    for k, val in ref.items():
+        assert abs(after[k] - val) <= 1e-12 + 1e-12 * abs(val), (k, after[k], val)
+    assert "avoid_collision" in checked and "drivable_area" in checked

@@ -29,6 +29,7 @@ from lexsumo.driving.rules.geometry import (
     capsule_layout,
     disc_centres,
     disc_layout,
+    dot2,
     ego_velocity,
     polyline_distance,
     safe_norm,
@@ -124,14 +125,31 @@ def avoid_collision(
             pen2 = pen * pen
         else:
             ego_c = disc_centres(states[:, :2], states[:, 2], e_off)  # (K, ne, 2)
-            dist = safe_norm(ego_c[:, None, :, None, :] - fx["a_c"][:, :, None, :, :])
-            pen = jnp.maximum(0.0, fx["reach"][:, :, None, None] - dist)
-            pen2 = jnp.sum(pen * pen, axis=(2, 3))  # (K, A)
+            pen2 = disc_pair_penetration(ego_c, fx["a_c"], fx["reach"])  # (K, A)
         v_rel = ego_velocity(states)[:, None, :] - scene.agent_vel[None, :, :]
-        energy = 0.5e-3 * fx["m_eff"][None, :] * (jnp.sum(v_rel * v_rel, axis=-1) + v_floor**2)
+        energy = 0.5e-3 * fx["m_eff"][None, :] * (dot2(v_rel, v_rel) + v_floor**2)
         return jnp.sum(jnp.where(scene.agent_mask[None, :], energy * pen2, 0.0))
 
     return split_rule(core, fixed)
+
+
+def disc_pair_penetration(ego_c: Any, a_c: Any, reach: Any) -> Any:
+    """``Σ_{i,j} max(0, reach - |ego_c_i - a_c_j|)^2 -> (K, A)`` for ego discs
+    ``ego_c (K, ne, 2)``, agent discs ``a_c (K, A, na, 2)`` and ``reach (K, A)``.
+
+    The pairs are summed one by one in row-major order (the order of ``jnp.sum`` over
+    the (ne, na) axes) with elementwise ops only: a reduce over a (K, A, ne, na) array is
+    handed by XLA's CPU backend to a library kernel from 32 agents on, ~17x slower per
+    evaluation inside the solver loop (the 16 -> 32 agent cliff of the plan time).
+    """
+    total = None
+    for i in range(ego_c.shape[1]):
+        ex, ey = ego_c[:, None, i, 0], ego_c[:, None, i, 1]  # (K, 1)
+        for j in range(a_c.shape[2]):
+            dx, dy = ex - a_c[:, :, j, 0], ey - a_c[:, :, j, 1]
+            pen = jnp.maximum(0.0, reach - jnp.sqrt(dx * dx + dy * dy + 1e-12))
+            total = pen * pen if total is None else total + pen * pen
+    return total
 
 
 def _min_over(dist: Any, select: Any) -> Any:

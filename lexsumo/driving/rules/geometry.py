@@ -40,6 +40,12 @@ def safe_norm(v: Any, axis: int = -1, eps: float = 1e-12) -> Any:
     return jnp.sqrt(jnp.sum(v * v, axis=axis) + eps)
 
 
+def dot2(a: Any, b: Any) -> Any:
+    """``Σ a·b`` over a last axis of size 2, elementwise (``a0 b0 + a1 b1``): no reduce op,
+    which XLA's CPU backend hands to a slow library kernel above a size threshold."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
+
+
 def disc_layout(length: Any, width: Any, n: int) -> tuple[Any, Any]:
     """Cover a ``length × width`` rectangle with ``n`` equal discs along its length.
 
@@ -78,12 +84,20 @@ def polyline_distance(p: Any, lane_xy: Any, lane_mask: Any) -> Any:
     """
     a = lane_xy[:, :-1, :]  # (L, P-1, 2)
     d = lane_xy[:, 1:, :] - a
-    dd = jnp.sum(d * d, axis=-1) + 1e-12  # (L, P-1)
+    dd = dot2(d, d) + 1e-12  # (L, P-1)
     q = p[..., None, None, :] - a  # (..., L, P-1, 2)
-    t = jnp.clip(jnp.sum(q * d, axis=-1) / dd, 0.0, 1.0)
+    t = jnp.clip(dot2(q, d) / dd, 0.0, 1.0)
     dist = safe_norm(q - t[..., None] * d)  # (..., L, P-1)
-    dmin = jnp.min(dist, axis=-1)
-    return jnp.where(lane_mask, dmin, BIG)
+    return jnp.where(lane_mask, min_last(dist), BIG)
+
+
+def min_last(x: Any) -> Any:
+    """``jnp.min(x, axis=-1)`` as a chain of elementwise minima (exact: min does not
+    round), which XLA fuses with its operands instead of calling a library reduce."""
+    out = x[..., 0]
+    for i in range(1, x.shape[-1]):
+        out = jnp.minimum(out, x[..., i])
+    return out
 
 
 def lane_frame(p: Any, lane_xy: Any, lane_mask: Any) -> tuple[Any, Any, Any, Any]:
@@ -144,9 +158,9 @@ def capsule_layout(length: Any, width: Any) -> tuple[Any, Any]:
 
 def _point_segment(p: Any, a: Any, b: Any) -> Any:
     """Distance from points ``p (..., 2)`` to segments ``a, b (..., 2)`` -> ``(...)``."""
-    d = b - a
-    t = jnp.clip(jnp.sum((p - a) * d, axis=-1) / (jnp.sum(d * d, axis=-1) + 1e-12), 0.0, 1.0)
-    return safe_norm(p - a - t[..., None] * d)
+    d, q = b - a, p - a
+    t = jnp.clip(dot2(q, d) / (dot2(d, d) + 1e-12), 0.0, 1.0)
+    return safe_norm(q - t[..., None] * d)
 
 
 def capsule_distance(c1: Any, h1: Any, l1: Any, c2: Any, h2: Any, l2: Any) -> Any:
@@ -170,3 +184,31 @@ def capsule_ends_distance(a1: Any, b1: Any, a2: Any, b2: Any) -> Any:
     """:func:`capsule_distance` from the axes' end points ``(..., 2)`` -> ``(...)``."""
     return jnp.minimum(jnp.minimum(_point_segment(a1, a2, b2), _point_segment(b1, a2, b2)),
                        jnp.minimum(_point_segment(a2, a1, b1), _point_segment(b2, a1, b1)))
+
+
+def window_polylines(xy: Any, radius: Any, points: int) -> Any:
+    """Traceable ``planner.window_lanes``: polylines ``xy (L, P, 2)`` cut to arc length
+    ``±radius`` m around their point nearest the origin, resampled to ``points`` points.
+
+    The same arithmetic as the numpy original (its values to rounding), for one jitted
+    ``Planner.evaluate_motion``.
+    """
+    seg = xy[:, 1:] - xy[:, :-1]  # (L, S, 2)
+    seg_len = jnp.sqrt(dot2(seg, seg))  # (L, S)
+    cum = jnp.concatenate([jnp.zeros((xy.shape[0], 1)), jnp.cumsum(seg_len, axis=1)], axis=1)
+    dd = jnp.maximum(seg_len**2, 1e-12)
+    t = jnp.clip(dot2(-xy[:, :-1], seg) / dd, 0.0, 1.0)  # origin projections
+    foot = xy[:, :-1] + t[..., None] * seg
+    j = jnp.argmin(jnp.sqrt(dot2(foot, foot)), axis=1)[:, None]  # (L, 1)
+
+    def at(arr: Any, k: Any) -> Any:  # arr (L, S[, 2]) at k (L, W)
+        return jnp.take_along_axis(arr, k if arr.ndim == 2 else k[..., None], axis=1)
+
+    s0 = (at(cum, j) + at(t, j) * at(seg_len, j))[:, 0]
+    lo = jnp.maximum(s0 - radius, 0.0)
+    hi = jnp.minimum(s0 + radius, cum[:, -1])
+    target = lo[:, None] + (hi - lo)[:, None] * jnp.linspace(0.0, 1.0, points)[None]  # (L, W)
+    k = jnp.clip(jnp.sum(cum[:, None, :] <= target[:, :, None], axis=-1) - 1, 0,
+                 seg.shape[1] - 1)
+    frac = jnp.clip((target - at(cum, k)) / jnp.maximum(at(seg_len, k), 1e-12), 0.0, 1.0)
+    return at(xy[:, :-1], k) + frac[..., None] * at(seg, k)
