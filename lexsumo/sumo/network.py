@@ -64,6 +64,9 @@ class NetworkGeometry:
         self.edge_next: dict[str, list[str]] = {}  # normal edge -> normal successor edges
         self.edge_allowed: dict[str, frozenset] = {}
         self._via: dict[tuple[str, str], list[str]] = {}  # (from edge, to edge) -> internal lanes
+        # (from edge, to edge, internal lane) -> m, length of the connection's whole internal
+        # chain (a turn split at an internal junction, e.g. before a crossing, is 2 lanes)
+        self._chain_length: dict[tuple[str, str, str], float] = {}
         self.lane_function: dict[str, str] = {}  # crossing / walkingarea lane id -> function
         self.crossings: dict[str, tuple[np.ndarray, float]] = {}  # lane id -> (shape, width)
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
@@ -122,10 +125,12 @@ class NetworkGeometry:
                         self.lane_next_edges.setdefault(k_from, set()).add(tid)
                     if via:
                         self.via_from.setdefault(via, set()).add(c.getFromLane().getID())
+                    chain: list[str] = []
                     for _ in range(8):  # follow the internal chain to the next normal edge
                         if not via or via in vias or via not in self.lane_index:
                             break
                         vias.append(via)
+                        chain.append(via)
                         nxt_via = ""
                         try:
                             outs = net.getLane(via).getOutgoing()
@@ -134,6 +139,10 @@ class NetworkGeometry:
                         for c2 in outs[:1]:
                             nxt_via = c2.getViaLaneID() or ""
                         via = nxt_via
+                    total = sum(self.lanes[self.lane_index[v]].length for v in chain
+                                if _bend(self.lanes[self.lane_index[v]].shape) >= CURVED_LANE)
+                    for v in chain:
+                        self._chain_length[(eid, tid, v)] = total
                 self._via[(eid, tid)] = vias
             self.edge_next[eid] = nxt
 
@@ -267,18 +276,16 @@ class NetworkGeometry:
 
     def turn_radius(self, a: str, b: str, via: str) -> float:
         """Mean radius (m) of internal lane ``via`` on the turn from edge ``a`` to ``b``:
-        its length over the edges' heading change, inf for a straight piece (a lane whose
-        own shape turns by less than CURVED_LANE, e.g. the run-up of a left turn)."""
+        the length of the curved pieces of its connection's internal chain (a turn split at
+        an internal junction is several lanes) over the edges' heading change, inf for a straight piece (a lane
+        whose own shape turns by less than CURVED_LANE, e.g. the run-up of a left turn).
+        Each piece's own length over the whole turn made the second piece of a split right
+        turn (or a roundabout exit) a 3 m radius: 2.7 m/s."""
         lane = self.lanes[self.lane_index[via]]
-        d = np.diff(lane.shape, axis=0)
-        if len(d) < 2:
-            return math.inf
-        h = np.arctan2(d[:, 1], d[:, 0])
-        bend = float(np.abs(np.remainder(np.diff(h) + math.pi, 2 * math.pi) - math.pi).sum())
         turn = self.turn(a, b)
-        if bend < CURVED_LANE or turn < CURVED_LANE:
+        if _bend(lane.shape) < CURVED_LANE or turn < CURVED_LANE:
             return math.inf
-        return lane.length / turn
+        return self._chain_length.get((a, b, via), lane.length) / turn
 
     def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_MAX) -> float:
         """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum
@@ -309,6 +316,15 @@ class NetworkGeometry:
             if turn < best_turn:
                 best, best_turn = nxt, turn
         return best
+
+
+def _bend(shape: np.ndarray) -> float:
+    """Total absolute heading change (rad) along a polyline ``(K, 2)``; 0 below 3 points."""
+    d = np.diff(shape, axis=0)
+    if len(d) < 2:
+        return 0.0
+    h = np.arctan2(d[:, 1], d[:, 0])
+    return float(np.abs(np.remainder(np.diff(h) + math.pi, 2 * math.pi) - math.pi).sum())
 
 
 def _point_seg_dist(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
