@@ -277,10 +277,11 @@ class NetworkGeometry:
     def turn_radius(self, a: str, b: str, via: str) -> float:
         """Mean radius (m) of internal lane ``via`` on the turn from edge ``a`` to ``b``:
         the length of the curved pieces of its connection's internal chain (a turn split at
-        an internal junction is several lanes) over the edges' heading change, inf for a straight piece (a lane
-        whose own shape turns by less than CURVED_LANE, e.g. the run-up of a left turn).
-        Each piece's own length over the whole turn made the second piece of a split right
-        turn (or a roundabout exit) a 3 m radius: 2.7 m/s."""
+        an internal junction is several lanes) over the edges' heading change, inf for a
+        straight piece (a lane whose own shape turns by less than CURVED_LANE, e.g. the
+        run-up of a left turn).
+        Each piece's own length over the whole turn made the second piece of a split
+        turn (e.g. a roundabout exit) a 3.5 m radius: 2.9 m/s."""
         lane = self.lanes[self.lane_index[via]]
         turn = self.turn(a, b)
         if _bend(lane.shape) < CURVED_LANE or turn < CURVED_LANE:

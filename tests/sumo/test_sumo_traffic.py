@@ -37,8 +37,8 @@ def test_arterial_drives_through_the_intersection_with_followers(tmp_path: Path)
             if lead and lead[0] == "ego":  # SUMO's follower sees the ego as its leader
                 followers.append((t, f[0], f[1], sumo.vehicle.getSpeed(f[0])))
 
-    # The ego departs at 20 s: 85 s simulated = 65 s under lexsumo control, the default
-    # rulebook (sidewalk walkers get avoid_collision's small off-road safety distance).
+    # The ego departs at 20 s: 85 s simulated = 65 s under lexsumo control, the scenario's
+    # traffic rulebook: its traffic_light rule stops the ego at the red light, no wall.
     res = simulate.run_scenario(ROOT / "scenarios" / "arterial_traffic.toml", out_dir=tmp_path,
                                 hook=watch, overrides={"scenario.duration": 85.0})
     df = pd.read_parquet(tmp_path / "steps.parquet")
