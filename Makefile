@@ -42,6 +42,9 @@ bench: $(STAMP)
 	$(BIN)/lexsumo bench planner --json out/bench_planner.json
 	$(BIN)/lexsumo bench sim --json out/bench_sim.json
 	$(BIN)/lexsumo bench batch --json out/bench_batch.json
+	$(BIN)/lexsumo bench batch --ray --json out/bench_batch_ray.json
+	$(BIN)/lexsumo bench quality --json out/bench_quality.json
+	$(BIN)/lexsumo bench cities --json out/bench_cities.json
 
 figures: $(BASE)
 	$(BIN)/lexsumo figures --out out/figures
