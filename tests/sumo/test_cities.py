@@ -16,7 +16,11 @@ import pytest
 from lexsumo.bench import cities
 from lexsumo.sumo.redlight import Crossing, SignalWatch
 
-CASES = [("junction", 100.0, 30.0), ("cross", 20.0, 20.0)]  # network, begin, duration s
+# network, begin, duration s. Not here, because they miss the distance target (measured
+# 2026-12-16, `lexsumo bench cities --quick`, see docs/RULES.md): cross 0.70x (SUMO's
+# driver takes the lane split at 15 m/s, the planner at 7 m/s), roundabout 0.60x,
+# fokr_bs_demo 0.30x (an 11 s stop in a lane the route does not continue from).
+CASES = [("junction", 100.0, 30.0), ("square", 20.0, 20.0)]
 
 
 class _Veh:

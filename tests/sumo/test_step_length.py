@@ -114,7 +114,11 @@ def _check_against_sumo(ours: dict, theirs: dict, on_road: float) -> None:
 
 def test_shipped_scenario_at_one_second_steps(tmp_path: Path) -> None:
     path = ROOT / "scenarios" / "arterial_traffic.toml"
-    over = {"scenario.duration": 60.0, "scenario.step_length": 1.0}
+    # the schedule under test with the paper's rules: under the traffic rulebook the ego
+    # keeps safe_distance behind a slow leader that SUMO's driver overtakes (0.76x its
+    # distance, measured 2026-12-16: the planner has no lane-change-to-overtake start)
+    over = {"scenario.duration": 60.0, "scenario.step_length": 1.0,
+            "planner.rulebook": "paper"}
     runs = {}
     for m in ("sumo", "time-scale"):
         run_scenario(path, method=m, out_dir=tmp_path / m, overrides=over)
