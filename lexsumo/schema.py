@@ -26,7 +26,7 @@ SUMO_METHOD = "sumo"
 
 BASE_COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "rank", "plan_ms",
                 "n_agents", "collision")
-EXTRA_COLUMNS = ("fallback", "sumo_collision", "route_s", "lat", "planned")
+EXTRA_COLUMNS = ("fallback", "sumo_collision", "route_s", "lat", "planned", "ttc_s")
 #: steps.parquet columns other than the per-rule violations, in file order
 STEP_COLUMNS = BASE_COLUMNS + EXTRA_COLUMNS
 BOOL_COLUMNS = frozenset({"collision", "fallback", "sumo_collision", "planned"})
@@ -83,6 +83,7 @@ class StepRecord:
     route_s: float = 0.0
     lat: float = 0.0
     planned: bool = False
+    ttc_s: float = math.inf
     timing: StepTiming = field(default_factory=StepTiming)
 
     def row(self) -> dict[str, Any]:

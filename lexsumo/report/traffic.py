@@ -2,6 +2,7 @@
 
 * :func:`run_traffic` - per run: ``distance_m`` (path length of x, y), ``mean_speed_m_s``,
   ``stops`` (transitions into speed < ``STOP_SPEED``), ``waiting_time_s`` (time below it),
+  ``min_ttc_s`` (smallest finite ``ttc_s`` of steps.parquet; NaN if none or no column),
   and from run.json's ``tripinfo`` (SUMO's tripinfo attributes) ``travel_time_s``,
   ``time_loss_s`` when any run has them, ``others_time_loss_s`` (run.json ``traffic``: the
   other vehicles' summed time loss); ``compile_s`` when any run reports it.
@@ -25,7 +26,7 @@ __all__ = ["STOP_SPEED", "SIGNAL_RULE", "run_traffic", "signal_rules", "events",
 STOP_SPEED = 0.1  # m/s: below it the ego is stopped (SUMO's waiting threshold)
 SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield")
 TRIP_COLUMNS = ("travel_time_s", "time_loss_s", "others_time_loss_s")
-MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s")
+MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s", "min_ttc_s")
 
 
 def _runs_of(mask: np.ndarray) -> list[tuple[int, int]]:
@@ -35,6 +36,13 @@ def _runs_of(mask: np.ndarray) -> list[tuple[int, int]]:
 
 def _dt(t: np.ndarray) -> float:
     return float(np.median(np.diff(t))) if t.size > 1 else 0.0
+
+
+def _min_finite(x: pd.Series) -> float:
+    """The smallest finite value (NaN if none: no agent ever closed in)."""
+    v = x.to_numpy(float)
+    v = v[np.isfinite(v)]
+    return float(v.min()) if v.size else float("nan")
 
 
 def run_traffic(steps: pd.DataFrame, runs: pd.DataFrame | None = None) -> pd.DataFrame:
@@ -49,7 +57,8 @@ def run_traffic(steps: pd.DataFrame, runs: pd.DataFrame | None = None) -> pd.Dat
                      "distance_m": float(np.hypot(*np.diff(xy, axis=0).T).sum()),
                      "mean_speed_m_s": float(v.mean()) if v.size else float("nan"),
                      "stops": int(np.count_nonzero(low[1:] & ~low[:-1])),
-                     "waiting_time_s": float(low.sum() * _dt(t))})
+                     "waiting_time_s": float(low.sum() * _dt(t)),
+                     "min_ttc_s": _min_finite(g["ttc_s"]) if "ttc_s" in g else float("nan")})
     out = pd.DataFrame(rows, columns=[*RUN, *MEASURES])
     if runs is not None and len(out):
         extra = [c for c in (*TRIP_COLUMNS, "compile_s")

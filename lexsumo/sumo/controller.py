@@ -282,7 +282,7 @@ class EgoController:
             j.update(self.sumo, t, self.dt, ego_xy)
 
     def _record(self, *args: Any, **kw: Any) -> StepRecord:
-        return make_record(self.rule_names, *args, **kw)
+        return make_record(self.rule_names, *args, size=(self.length, self.width), **kw)
 
     def _control_step(self, t: float) -> StepRecord:
         assert self.state is not None and self.perception is not None and self.route is not None

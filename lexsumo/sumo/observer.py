@@ -17,6 +17,7 @@ import numpy as np
 from lexsumo.driving.dynamics import VehicleParams
 from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import EgoState, world_to_local
+from lexsumo.driving.surrogate import ttc
 from lexsumo.schema import StepRecord, StepTiming
 from lexsumo.sumo.perceive import Perceived, footprints_overlap
 
@@ -78,9 +79,10 @@ def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: floa
                 steer: float, rank: int, per: Perceived, collision: bool,
                 sumo_collision: bool, viol: dict[str, float], *, plan_ms: float = 0.0,
                 fallback: bool = False, planned: bool = False,
-                timing: StepTiming | None = None) -> StepRecord:
+                timing: StepTiming | None = None,
+                size: tuple[float, float] = (0.0, 0.0)) -> StepRecord:
     """The one StepRecord builder: state ``st`` at ``t`` s, the executed input, the
-    violations of ``rule_names``."""
+    violations of ``rule_names``; ``size`` the ego's (length, width) m for the TTC."""
     return StepRecord(
         time=t, x=st.x, y=st.y, heading=st.yaw, speed=st.v, accel=float(accel),
         steer=float(steer), rank=int(rank), plan_ms=plan_ms, n_agents=int(per.n_agents),
@@ -88,7 +90,7 @@ def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: floa
         violations={name: float(viol[name]) for name in rule_names},
         fallback=bool(fallback), sumo_collision=bool(sumo_collision),
         route_s=float(per.route_s), lat=float(per.route_lat), planned=planned,
-        timing=timing or StepTiming())
+        ttc_s=ttc(per.scene, *size), timing=timing or StepTiming())
 
 
 def observe_step(ctrl: Any, t: float) -> StepRecord | None:
