@@ -33,25 +33,11 @@ from lexsumo.driving.cases import (
     closed_loop,
     dense_min_rank,
     get_case,
-    pedestrian,
     perceive,
 )
 from lexsumo.driving.planner import Planner
-from lexsumo.driving.scene import KIND_VEHICLE
 
 METHODS = ("time-scale", "central-path", "dws")
-
-
-def _sixteen_agent_case() -> Any:
-    case = get_case("jaywalker-infeasible")
-    agents = list(case.agents)
-    for i in range(9):
-        agents.append(pedestrian(25.0 + 6.0 * i, -2.6 - 0.2 * (i % 3)))  # on the kerb
-    for i in range(6):
-        agents.append({"xy": (40.0 + 15.0 * i, case.lane_width), "vel": (-10.0, 0.0),
-                       "heading": np.pi, "length": 4.5, "width": 1.8, "mass": 1500.0,
-                       "kind": KIND_VEHICLE})
-    return case.__class__("jaywalker-16-agents", case.ego0, tuple(agents))
 
 
 def _row(method: str, case: str, starts: int, agents: int, ms: np.ndarray,
@@ -68,6 +54,7 @@ def main(args: Any) -> int:
     from lexsumo.bench.planner_speed import (
         cliff_rows,
         evaluate_motion_rows,
+        sixteen_agent_case,
         sixteen_agent_scene,
         speed_rows,
     )
@@ -86,7 +73,7 @@ def main(args: Any) -> int:
             rows.append(_row(method, name, planner.config.starts, len(case.agents),
                              r.plan_ms, np.mean(r.ranks >= best)))
             print(_fmt(rows[-1]), flush=True)
-    case = _sixteen_agent_case()
+    case = sixteen_agent_case()
     planner = Planner(case_planner_config("time-scale", starts=1))
     scene = perceive(case, case.ego0)
     planner.plan(scene)

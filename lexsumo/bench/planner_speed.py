@@ -22,8 +22,9 @@ import numpy as np
 
 import lexsumo.driving.rules.driving as _driving
 import lexsumo.driving.rules.geometry as _geometry
-from lexsumo.driving.cases import case_planner_config, perceive
+from lexsumo.driving.cases import case_planner_config, get_case, pedestrian, perceive
 from lexsumo.driving.planner import Planner
+from lexsumo.driving.scene import KIND_VEHICLE
 
 
 def _reduce_pairs(ego_c: Any, a_c: Any, reach: Any) -> Any:
@@ -194,8 +195,20 @@ def _fmt(r: dict[str, Any]) -> str:
             f"{r['matmul_gflops']:.1f} GFLOP/s) rank={r['rank']} max|du|={r['max_du']:.1e}")
 
 
-def sixteen_agent_scene() -> Any:
-    from lexsumo.bench.planner import _sixteen_agent_case
+def sixteen_agent_case() -> Any:
+    """The infeasible-jaywalker case with 9 kerb pedestrians and 6 oncoming cars: 16 agents."""
+    case = get_case("jaywalker-infeasible")
+    agents = list(case.agents)
+    for i in range(9):
+        agents.append(pedestrian(25.0 + 6.0 * i, -2.6 - 0.2 * (i % 3)))  # on the kerb
+    for i in range(6):
+        agents.append({"xy": (40.0 + 15.0 * i, case.lane_width), "vel": (-10.0, 0.0),
+                       "heading": np.pi, "length": 4.5, "width": 1.8, "mass": 1500.0,
+                       "kind": KIND_VEHICLE})
+    return case.__class__("jaywalker-16-agents", case.ego0, tuple(agents))
 
-    case = _sixteen_agent_case()
+
+def sixteen_agent_scene() -> Any:
+
+    case = sixteen_agent_case()
     return perceive(case, case.ego0)
