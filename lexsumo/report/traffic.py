@@ -8,7 +8,7 @@
   other vehicles' summed time loss); ``compile_s`` when any run reports it.
 * :func:`baseline_traffic` - each measure minus the baseline method's, paired by seed.
 * :func:`events` - collision events and signal/yield rule events (rules named like
-  ``traffic_light``, ``red_light``, ``yield``): one row per maximal run of steps.
+  ``traffic_light``, ``red_light``, ``yield``, ``right_of_way``): one row per maximal run.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ __all__ = ["STOP_SPEED", "SIGNAL_RULE", "run_traffic", "signal_rules", "events",
            "group_traffic", "baseline_traffic"]
 
 STOP_SPEED = 0.1  # m/s: below it the ego is stopped (SUMO's waiting threshold)
-SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield")
+SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield|right_of_way")
 TRIP_COLUMNS = ("travel_time_s", "time_loss_s", "others_time_loss_s")
 MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s", "min_ttc_s")
 
