@@ -17,6 +17,8 @@ from pathlib import Path
 __all__ = ["check_out_dir", "safe_name", "resolve_sumo_outputs", "is_output_option",
            "option_value"]
 
+#: the run directory stands for this while a scenario is checked (before --out is known)
+PLACEHOLDER_DIR = "/nonexistent-run-dir"
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.=+-]+")
 _OUTPUT_EXACT = {"log", "l", "error-log", "message-log", "output-prefix", "log-file",
                  "netstate-dump", "ndump", "netstate", "summary", "tripinfo", "vehroutes"}
@@ -48,9 +50,12 @@ def check_out_dir(path: str | os.PathLike, what: str = "--out") -> Path:
 
 
 def is_output_option(name: str) -> bool:
-    """True for SUMO options that write a file (``*-output``, ``log``, ``save-*``...)."""
+    """True for SUMO options that write a file (``*-output``, ``log``, ``save-*``, a
+    device's ``device.NAME.file`` such as the SSM device's ...)."""
     n = name.lstrip("-")
     base = n.split(".")[0]
+    if base == "device" and n.endswith((".file", "-output", ".output")):
+        return True
     return (base.endswith("-output") or base in _OUTPUT_EXACT or base.startswith("save-")
             or base == "output") and not n.endswith(
         (".write-unfinished", ".write-undeparted", ".geo", ".utm", ".signals", ".distance",
@@ -106,8 +111,9 @@ def resolve_sumo_outputs(args: list[str], out_dir: str | os.PathLike,
             p = Path(part) if Path(part).is_absolute() else root / part
             p = p.resolve()
             if p != root and root not in p.parents:
-                raise ValueError(f"{where}: {k} {part!r} writes outside the run directory "
-                                 f"{root}; give a path inside it (or a relative one)")
+                named = "" if str(root) == PLACEHOLDER_DIR else f" {root}"
+                raise ValueError(f"{where}: {k} {part!r} writes outside the run directory"
+                                 f"{named}; give a path inside it (or a relative one)")
             paths.append(str(p))
         res += [k, ",".join(paths)]
     return res

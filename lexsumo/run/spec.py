@@ -134,12 +134,12 @@ def _check_sumocfg_args(cfg: Path, ego: str, begin: float, duration: float) -> N
 
 def _check_sumo_args(args: list[str], where: str) -> None:
     """Options lexsumo reserves, and output paths outside any run directory."""
-    from lexsumo.run.paths import option_value, resolve_sumo_outputs
+    from lexsumo.run.paths import PLACEHOLDER_DIR, option_value, resolve_sumo_outputs
 
     for a in args:
         if a.split("=")[0] in ("--error-log", "-c", "--configuration-file", "--remote-port"):
             raise ValueError(f"{where}: {a.split('=')[0]} is set by lexsumo; remove it")
-    resolve_sumo_outputs(args, "/nonexistent-run-dir", where)  # the run dir is checked later
+    resolve_sumo_outputs(args, PLACEHOLDER_DIR, where)  # the run dir is checked later
     if option_value(args, "--seed") is not None:
         from lexsumo.run.bounds import check_seed
 

@@ -88,3 +88,17 @@ def test_gui_delay_is_passed_only_when_given():
 
     assert _ctrl_kwargs(None) == {}
     assert _ctrl_kwargs(20) == {"gui_delay_ms": 20.0}
+
+
+def test_device_output_files_are_confined_to_the_run_directory(tmp_path) -> None:
+    """A device's output file (SSM, rerouting) lands in the run directory or is refused;
+    fcd-replay's input files are not outputs."""
+    from lexsumo.run.paths import is_output_option, resolve_sumo_outputs
+
+    assert is_output_option("--device.ssm.file") and is_output_option("--device.rerouting.output")
+    assert not is_output_option("--device.fcd-replay.files")
+    assert not is_output_option("--device.ssm.measures")
+    out = resolve_sumo_outputs(["--device.ssm.file", "ssm.xml"], tmp_path, "args")
+    assert out == ["--device.ssm.file", str((tmp_path / "ssm.xml").resolve())]
+    with pytest.raises(ValueError, match="writes outside the run directory"):
+        resolve_sumo_outputs(["--device.ssm.file", "/elsewhere/x.xml"], tmp_path, "args")
