@@ -128,7 +128,9 @@ def read_meta(run_dir: str | Path) -> dict[str, Any]:
         "tripinfo": {**{col: _num((data.get("tripinfo") or {}).get(key))
                         for key, col in TRIPINFO.items()},
                      "others_time_loss_s": _num((data.get("traffic") or {}).get(
-                         "others_time_loss_s"))},
+                         "others_time_loss_s")),
+                     "min_pet_s": _num((data.get("ssm") or {}).get("min_pet_s")),
+                     "ssm_min_ttc_s": _num((data.get("ssm") or {}).get("min_ttc_s"))},
     }
 
 

@@ -5,7 +5,8 @@
   ``min_ttc_s`` (smallest finite ``ttc_s`` of steps.parquet; NaN if none or no column),
   and from run.json's ``tripinfo`` (SUMO's tripinfo attributes) ``travel_time_s``,
   ``time_loss_s`` when any run has them, ``others_time_loss_s`` (run.json ``traffic``: the
-  other vehicles' summed time loss); ``compile_s`` when any run reports it.
+  other vehicles' summed time loss), ``min_pet_s`` / ``ssm_min_ttc_s`` (run.json ``ssm``:
+  SUMO's SSM device on the ego); ``compile_s`` when any run reports it.
 * :func:`baseline_traffic` - each measure minus the baseline method's, paired by seed.
 * :func:`events` - collision events and signal/yield rule events (rules named like
   ``traffic_light``, ``red_light``, ``yield``, ``right_of_way``): one row per maximal run.
@@ -25,7 +26,8 @@ __all__ = ["STOP_SPEED", "SIGNAL_RULE", "run_traffic", "signal_rules", "events",
 
 STOP_SPEED = 0.1  # m/s: below it the ego is stopped (SUMO's waiting threshold)
 SIGNAL_RULE = re.compile(r"traffic_light|red_light|yield|right_of_way")
-TRIP_COLUMNS = ("travel_time_s", "time_loss_s", "others_time_loss_s")
+TRIP_COLUMNS = ("travel_time_s", "time_loss_s", "others_time_loss_s", "min_pet_s",
+                "ssm_min_ttc_s")
 MEASURES = ("distance_m", "mean_speed_m_s", "stops", "waiting_time_s", "min_ttc_s")
 
 

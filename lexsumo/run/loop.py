@@ -111,7 +111,7 @@ def _sumo_args(spec: RunSpec, out: Path, gui: bool, fcd: str
     from lexsumo.sumo.session import headless_config
 
     args = checked_user_args(list(spec.sumo_args), out)
-    extra, files = output_args(args, out, fcd)
+    extra, files = output_args(args, out, fcd, spec.ego_id)
     if spec.sumocfg is not None:
         out.mkdir(parents=True, exist_ok=True)
         cfg = spec.sumocfg if gui else headless_config(spec.sumocfg, out / "sumo.sumocfg")
@@ -235,6 +235,7 @@ def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
         VTYPE_FILE,
         filter_fcd,
         others_time_loss,
+        read_ssm,
         read_tripinfo,
         write_vtype,
     )
@@ -250,6 +251,9 @@ def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
     others = others_time_loss(files["tripinfo"], ego)
     if others is not None:
         extra["traffic"] = others
+    ssm = read_ssm(files["ssm"], ego) if "ssm" in files else None
+    if ssm is not None:
+        extra["ssm"] = ssm
     return extra
 
 

@@ -26,8 +26,16 @@ TRIPINFO = "tripinfo.xml"
 VTYPE_FILE = "ego.vtype.add.xml"
 
 
-def output_args(user: list[str], out: Path, fcd: str) -> tuple[list[str], dict[str, Path]]:
-    """lexsumo's output options (those the user did not give) and the files to read."""
+SSM = "ssm.xml"
+SSM_ARGS = ("--device.ssm.measures", "TTC DRAC PET", "--device.ssm.range", "50")
+
+
+def output_args(user: list[str], out: Path, fcd: str, ego: str = ""
+                ) -> tuple[list[str], dict[str, Path]]:
+    """lexsumo's output options (those the user did not give) and the files to read.
+
+    With the ego's id known at start (``ego``), SUMO's SSM device is attached to it
+    (``ssm.xml``: its conflicts with TTC, DRAC and PET), unless the user configures SSM."""
     if fcd not in FCD_MODES:
         raise ValueError(f"--fcd: expected one of {', '.join(FCD_MODES)}, got {fcd!r}")
     args: list[str] = []
@@ -42,7 +50,35 @@ def output_args(user: list[str], out: Path, fcd: str) -> tuple[list[str], dict[s
         args += ["--tripinfo-output", str(files["tripinfo"])]
     if option_value(user, "--tripinfo-output.write-unfinished") is None:
         args += ["--tripinfo-output.write-unfinished", "true"]
+    if ego and not any(a.startswith("--device.ssm") for a in user):
+        files["ssm"] = out / SSM
+        args += ["--device.ssm.explicit", ego, "--device.ssm.file", str(files["ssm"]),
+                 *SSM_ARGS]
     return args, files
+
+
+def read_ssm(path: Path, ego: str) -> dict[str, Any] | None:
+    """The ego's conflicts in SUMO's SSM output: ``conflicts`` (count), ``min_ttc_s``,
+    ``min_pet_s`` (post-encroachment time), ``max_drac_m_s2`` (None where SUMO logged
+    none). None if there is no such file."""
+    if not Path(path).is_file():
+        return None
+    n, best = 0, {"minTTC": None, "minPET": None, "maxDRAC": None}
+    try:
+        for _, el in ET.iterparse(path):
+            if el.tag == "conflict" and el.get("ego") == ego:
+                n += 1
+                for child in el:
+                    v = _num(child.get("value", ""))
+                    if child.tag in best and isinstance(v, float):
+                        old = best[child.tag]
+                        pick = max if child.tag == "maxDRAC" else min
+                        best[child.tag] = v if old is None else pick(old, v)
+                el.clear()
+    except ET.ParseError:
+        return None
+    return {"conflicts": n, "min_ttc_s": best["minTTC"], "min_pet_s": best["minPET"],
+            "max_drac_m_s2": best["maxDRAC"]}
 
 
 def checked_user_args(args: list[str], out: Path) -> list[str]:

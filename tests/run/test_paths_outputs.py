@@ -102,3 +102,20 @@ def test_device_output_files_are_confined_to_the_run_directory(tmp_path) -> None
     assert out == ["--device.ssm.file", str((tmp_path / "ssm.xml").resolve())]
     with pytest.raises(ValueError, match="writes outside the run directory"):
         resolve_sumo_outputs(["--device.ssm.file", "/elsewhere/x.xml"], tmp_path, "args")
+
+
+def test_read_ssm_takes_the_egos_extreme_measures(tmp_path) -> None:
+    from lexsumo.run.outputs import read_ssm
+
+    f = tmp_path / "ssm.xml"
+    f.write_text(
+        '<SSMLog><conflict begin="1" end="5" ego="ego" foe="a">'
+        '<minTTC time="2" value="1.5"/><minPET time="3" value="NA"/>'
+        '<maxDRAC time="2" value="2.0"/></conflict>'
+        '<conflict begin="6" end="9" ego="ego" foe="b"><minTTC time="7" value="0.8"/>'
+        '<minPET time="8" value="1.1"/><maxDRAC time="7" value="3.5"/></conflict>'
+        '<conflict begin="1" end="2" ego="other" foe="ego"><minTTC time="1" value="0.1"/>'
+        '</conflict></SSMLog>')
+    assert read_ssm(f, "ego") == {"conflicts": 2, "min_ttc_s": 0.8, "min_pet_s": 1.1,
+                                  "max_drac_m_s2": 3.5}
+    assert read_ssm(tmp_path / "none.xml", "ego") is None
