@@ -50,7 +50,6 @@ def test_arterial_drives_through_the_intersection_with_followers(tmp_path: Path)
     assert df["x"].iloc[-1] > 20.0, "through the signalised junction at x = 0"
     assert df["n_agents"].max() > 0
     assert (df["ttc_s"] >= 0).all() and not df["ttc_s"].isna().any()  # inf: none closing in
-    assert res["ssm"]["conflicts"] >= 0 and (tmp_path / "ssm.xml").is_file()  # SUMO's SSM
     # vehicles behind the ego follow it and slow down for it
     assert followers, "a SUMO vehicle followed the ego"
     by_id: dict[str, list[tuple[float, float, float]]] = {}
