@@ -92,13 +92,7 @@ class _Outcome:
 
 
 def _unpack(rec: Any) -> tuple[dict[str, Any], float, float, bool]:
-    """(row, perceive ms, actuate ms, planned) of a ``StepRecord`` (or an older flat dict
-    with ``_perceive_ms``/``_actuate_ms``/``_planned`` keys)."""
-    if isinstance(rec, dict):
-        row = dict(rec)
-        planned = bool(row.pop("_planned", True))
-        row.setdefault("planned", planned)
-        return row, row.pop("_perceive_ms", 0.0), row.pop("_actuate_ms", 0.0), planned
+    """(row, perceive ms, actuate ms, planned) of a ``StepRecord``."""
     return rec.row(), rec.timing.perceive_ms, rec.timing.actuate_ms, bool(rec.planned)
 
 
