@@ -92,12 +92,22 @@ def make_config(network: str, step: float, end: float, dest: Path) -> Path:
     return dest
 
 
-def cases(quick: bool) -> list[dict[str, Any]]:
+def cases(quick: bool, steps: tuple[float, ...] | None = None,
+          networks: tuple[str, ...] | None = None, egos: int | None = None,
+          duration: float | None = None) -> list[dict[str, Any]]:
     """The run pairs of the bench: one dict per (network, step length, ego)."""
-    steps = (0.1,) if quick else (0.1, 0.5)
+    steps = steps or ((0.1,) if quick else (0.1, 0.5))
     n_ego, dur = (1, 20.0) if quick else (3, 60.0)
+    n_ego, dur = egos or n_ego, duration or dur
+    nets = {**GAMES, **OWN}
+    unknown = sorted(set(networks or ()) - set(nets))
+    if unknown:
+        raise SystemExit(f"bench cities: unknown network(s) {', '.join(unknown)}; "
+                         f"expected some of {', '.join(nets)}")
     out = []
-    for net, b0 in {**GAMES, **OWN}.items():
+    for net, b0 in nets.items():
+        if networks and net not in networks:
+            continue
         for step in steps:
             for k in range(n_ego):
                 out.append({"network": net, "step": step, "ego": k,
@@ -245,7 +255,14 @@ def run_all(todo: list[dict[str, Any]], workers: int = 2) -> list[dict[str, Any]
 
 def main(args: argparse.Namespace) -> int:
     quick = bool(getattr(args, "quick", False))
-    todo = cases(quick)
+    steps = getattr(args, "steps", None)
+    nets = getattr(args, "networks", None)
+    try:
+        step_t = tuple(float(x) for x in steps.split(",")) if steps else None
+    except ValueError:
+        raise SystemExit(f"bench cities: --steps {steps!r}: expected numbers like 0.1,1") from None
+    todo = cases(quick, step_t, tuple(nets.split(",")) if nets else None,
+                 getattr(args, "egos", None), getattr(args, "duration", None))
     print(f"bench cities: {len(todo)} run pairs (planner + sumo), 2 workers", flush=True)
     t0 = time.perf_counter()
     rows = run_all(todo)

@@ -16,6 +16,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ray", action="store_true",
                    help="batch: 1 vs 2 Ray nodes on loopback instead of local workers")
     p.add_argument("--scenes", type=int, metavar="N", help="quality: number of generated scenes")
+    p.add_argument("--steps", metavar="S[,S..]",
+                   help="cities: SUMO step lengths in s (default 0.1,0.5; --quick 0.1)")
+    p.add_argument("--networks", metavar="NET[,NET..]", help="cities: only these networks")
+    p.add_argument("--egos", type=int, metavar="N", help="cities: egos per network (default 3)")
+    p.add_argument("--duration", type=float, metavar="S",
+                   help="cities: seconds after takeover (default 60)")
     p.set_defaults(func=run)
 
 

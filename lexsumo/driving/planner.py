@@ -7,12 +7,15 @@ evaluated on the exact bicycle rollout from ``(0, 0, 0, scene.ego_v)`` sampled e
 (one level per configuration entry, in order; a list entry is one level) is minimised
 by the core's solver.
 
-Starts. ``warm_start = False`` (the paper's default, Section V-A): start 0 is the fixed
-input "brake hard straight ahead" ``(a_min, 0)`` at every step, independent of earlier
-plans; ``warm_start = True``: start 0 is the previous plan's ``u``. With K >= 2 starts,
-start 1 follows the route lane (``lane_follow_start``: pure pursuit at the lane's speed;
-without it the descent did not find the steering that holds a 250 m-radius curve at
-speed and the ego slowed to 6.6 m/s). Starts 2..K-1 are uniform random in the input box
+Starts (``lexsumo.driving.starts.build_starts``). Start 0 is the fixed input "brake hard
+straight ahead" ``(a_min, 0)`` at every step (the paper's, Section V-A); with K >= 2
+starts, then one pure-pursuit start per drivable lane the ego could change into (route
+lanes nearest first, then the nearest oncoming lane: without a lane start the descent
+did not find the steering that holds a 250 m-radius curve at speed and the ego slowed
+to 6.6 m/s; with only the nearest lane's, the ego stood still after a turn on the wheel's
+``cross`` where the nearest lane was the junction's, behind it), then the previous plan
+shifted by one step; ``warm_start = True`` puts the previous plan's ``u`` first.
+The remaining starts are uniform random in the input box
 (the paper's Rand(D), drawn by the core from ``seed``; the same every call, so a plan is
 a deterministic function of the scene). Measured on the case studies
 (docs/CASE_STUDIES.md): from ``u = 0`` a pedestrian ahead leaves the descent near a
@@ -50,7 +53,7 @@ from lexsumo.driving.planner_config import PlannerConfig  # its home; imported f
 from lexsumo.driving.rules.geometry import lane_frame, split_rule, window_polylines
 from lexsumo.driving.scene import Scene
 from lexsumo.driving.scene_checks import check_scene
-from lexsumo.driving.starts import follow_lane
+from lexsumo.driving.starts import build_starts, follow_lane
 
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
@@ -283,11 +286,10 @@ class Planner:
         t0 = time.perf_counter()
         scene = self._checked_local(scene)
         cfg, T = self.config, self.config.steps
-        x0 = np.tile([cfg.vehicle.a_min, 0.0], T)
+        # brake, follow each drivable lane, the previous plan shifted (starts.py)
+        x0 = build_starts(scene, cfg, self._prev_u)
         if cfg.warm_start and self._prev_u is not None:
-            x0 = self._prev_u
-        if cfg.starts > 1:  # start 1: follow the route lane (a curve at speed)
-            x0 = np.stack([x0, lane_follow_start(scene, cfg.dt, T, cfg.vehicle)])
+            x0 = np.concatenate([self._prev_u[None], x0])[: max(cfg.starts, 1)]
         reason, res = "", None
         try:
             res = self.solver(x0, self.lo, self.hi, data=scene, seed=cfg.seed)

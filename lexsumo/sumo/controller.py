@@ -207,6 +207,9 @@ class EgoController:
                                      self.vclass)
         # the traffic rulebook's traffic_light rule has the stop lines: no extra wall
         self.perception.stop_walls = "traffic_light" not in self.rule_names
+        self.perception.ego_size = (self.length, self.width)
+        cfg = getattr(self.planner, "config", None)
+        self.perception.horizon = float(getattr(cfg, "horizon", 1.5))
         self.perception.subscribe()
         self._compile(t)
         if not self.observe:
@@ -374,7 +377,8 @@ class EgoController:
         ``tau`` s later, with the lanes around ``cur`` (network geometry, no SUMO read)
         and the route lanes' anticipatory limit at ``cur``'s arc length."""
         assert self.perception is not None and self.route is not None
-        sub = rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau)
+        sub = self.perception.keep_followers(
+            rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau))
         xy = np.array([cur.x, cur.y])
         s_sub, _ = self.route.project(xy)
         lw = self.perception._lanes_world(xy)

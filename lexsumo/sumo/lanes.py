@@ -1,9 +1,10 @@
 """SUMO's lane graph for the traffic rules: drivable lanes, stop lines, conflict zones,
 pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the ego frame.
 
-* ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is drivable
-  if the route continues from it, or if it can still be driven for ``CHANGE_RESERVE``
-  m before a lane change is needed (the ego's own lane; ``ENTER_RESERVE`` to change into it).
+* ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is a route
+  lane if the route continues from it; one it does not continue from is usable
+  (drivable, not centred on) if the ego is on it, or while ``ENTER_RESERVE`` m remain
+  for a change into it.
 * ``stop_line_rows``: every lane of the approach to the next traffic light gets a stop
   line at its end with the state of its link towards the route (any red link when the
   route does not continue from it); active on red, or on yellow while a stop at
@@ -23,9 +24,9 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo.driving.scene import LANE_ROUTE, LANE_USABLE
 from lexsumo.sumo.network import NetworkGeometry, project
 
-CHANGE_RESERVE = 80.0  # m of a non-continuing lane that may still be used (overtaking)
 ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it
 COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
 ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
@@ -33,23 +34,33 @@ CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
 RED = ("r", "u")
 
 
-def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, bool]:
-    """Lane id -> drivable, for the lanes of the ego's current edge (getBestLanes).
+def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
+    """Lane id -> ``lane_ok`` level (``scene.LANE_ROUTE`` / ``LANE_USABLE`` / 0) for the
+    lanes of the ego's current edge (getBestLanes).
 
-    A lane the route continues from is drivable. One it does not continue from is
-    drivable while ``CHANGE_RESERVE`` m of it remain if the ego is on it (taken over
-    there, or moved onto it to avoid an obstacle), and only while ``ENTER_RESERVE`` m
-    remain for a lane change into it: entering such a lane shortly before the junction
-    (a turn lane beside a queue, the straight lane where a turn lane branches off) would
-    leave the ego there when the lane stops being drivable, to swerve back off-lane."""
+    A lane the route continues from is a route lane (1.0). One it does not continue from
+    is usable (drivable, not a lane-centering target; 0.75) while ``CHANGE_RESERVE`` m
+    of it remain if the ego is on it, and to its end after that (the ego must change back
+    before it ends: the lane stops at its stop line in the Scene, so standing at its end
+    is drivable and waiting for a gap is possible, never off-road by a flag flip); for a
+    lane change into it only while ``ENTER_RESERVE`` m remain, else 0: entering such a
+    lane shortly before the junction (a turn lane beside a queue, the straight lane where
+    a turn lane branches off) would leave the ego there to merge back late."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
         cur = sumo.vehicle.getLaneID(ego_id)
     except Exception:  # noqa: BLE001 - off the road network (e.g. oncoming lane)
         return {}
-    return {b[0]: bool(b[4]) or float(b[1]) - pos > (
-        CHANGE_RESERVE if b[0] == cur else ENTER_RESERVE) for b in best}
+    out = {}
+    for b in best:
+        if bool(b[4]):
+            out[b[0]] = LANE_ROUTE
+        elif b[0] == cur:
+            out[b[0]] = LANE_USABLE
+        else:
+            out[b[0]] = LANE_USABLE if float(b[1]) - pos > ENTER_RESERVE else 0.0
+    return out
 
 
 def _link_state(links: list, state: str, lane: str, to_edge: str | None) -> str:

@@ -29,6 +29,7 @@ from lexsumo.driving.scene import (
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
     LANE_POINTS,
+    LANE_ROUTE,
     MAX_AGENTS,
     MAX_LANES,
     EgoState,
@@ -55,6 +56,7 @@ DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
+FOLLOW_GAP = 1.0  # m a follower is predicted to keep behind the ego's rear (StVO §4)
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
 
@@ -107,6 +109,8 @@ class Perception:
         self.ok_lanes = net.route_lanes(route.edges, strict=True)
         self._route_profile()
         self.stop_walls = True  # pass the controller's red-light walls (paper rulebook)
+        self.ego_size = (5.0, 1.8)  # m, (length, width): the controller sets SUMO's vType's
+        self.horizon = 1.5  # s, the planner's: followers keep their distance over it
         self._tls_cache: dict = {}
         self._foe_cache: dict = {}
         self._lane_cache_xy: np.ndarray | None = None
@@ -114,7 +118,8 @@ class Perception:
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         tc = sumo.constants
         self._veh_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH,
-                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID]
+                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID,
+                          tc.VAR_LANEPOSITION]
         # persons: no VAR_LENGTH/VAR_WIDTH (libsumo 1.28 files them under the person's
         # type id in context results); the Scene uses PERSON_SIZE instead
         self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID,
@@ -199,7 +204,7 @@ class Perception:
             # junction shape): widened, so a turn's polyline kinks do not make every
             # motion from standstill leave the drivable area
             c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
-            c["ok"][row] = 1.0 if best.get(lane.id, idx[k] in self.ok_lanes) else 0.0
+            c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes else 0.0)
             c["speed"][row] = lane.speed
             c["mask"][row] = True
             c["ids"].append(lane.id)
@@ -228,7 +233,8 @@ class Perception:
             if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
                 x, y = centre_from_front(px, py, yaw, length)
-                vx, vy = speed * c, speed * s
+                vx, vy = self._lane_velocity(lane_id, r.get(tc.VAR_LANEPOSITION), speed,
+                                             (speed * c, speed * s))
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
@@ -250,6 +256,34 @@ class Perception:
         self._prev_person = seen
         out.sort(key=lambda a: (a.dist, a.id))
         return out, len(out)
+
+    def _lane_velocity(self, lane_id: str, pos: float | None, speed: float,
+                       heading_vel: tuple[float, float]) -> tuple[float, float]:
+        """A vehicle's predicted velocity (world, m/s): the chord of its lane's centre line
+        over the distance it drives in ``horizon`` s from its lane position, so that a
+        vehicle on a curved or angled lane beside the ego is predicted along its lane, not
+        along its momentary heading across the ego's path (as a bus on the lane merging
+        beside the ego at fkk_in's red light was). Its heading's velocity when the lane
+        or position is unknown, or the vehicle hardly moves."""
+        k = self.net.lane_index.get(lane_id)
+        if k is None or pos is None or speed < 0.5 or pos < 0.0:
+            return heading_vel
+        lane = self.net.lanes[k]
+        shape, sl = lane.shape, lane.s
+        d = speed * self.horizon
+        s0, s1 = min(pos, sl[-1]), pos + d
+
+        def at(q: float) -> np.ndarray:
+            if q <= sl[-1]:
+                return np.array([np.interp(q, sl, shape[:, 0]), np.interp(q, sl, shape[:, 1])])
+            seg = shape[-1] - shape[-2]
+            return shape[-1] + (q - sl[-1]) * seg / max(float(np.hypot(*seg)), 1e-9)
+
+        chord = at(s1) - at(s0)
+        n = float(np.hypot(*chord))
+        if n < 1e-6:
+            return heading_vel
+        return speed * chord[0] / n, speed * chord[1] / n
 
     # ------------------------------------------------------------------ scene
     def perceive(self, ego: EgoState, t: float, extra: list[dict] | None = None) -> Perceived:
@@ -288,6 +322,8 @@ class Perception:
             a_len[:k], a_wid[:k], a_mass[:k] = m[:, 5], m[:, 6], m[:, 7]
             a_kind[:k] = m[:, 8].astype(np.int64)
             a_mask[:k] = True
+        followers_keep_distance(a_xy, a_vel, a_head, a_len, a_wid, a_kind, a_mask,
+                                self.ego_size, self.horizon)
         a_on = np.full(A, -1.0)
         a_on[len(extra):len(extra) + len(agents)] = [a.on_road for a in agents]
         goal = world_to_local(ego, self.route.point(s_ego + self.radius))
@@ -301,6 +337,15 @@ class Perception:
         )
         return Perceived(scene, agents, n, s_ego, lat, list(lw["ids"]))
 
+
+    def keep_followers(self, scene: Scene) -> Scene:
+        """``scene`` with its followers' predictions capped (:func:`followers_keep_distance`),
+        e.g. after :func:`lexsumo.sumo.convert.rebase_scene` moved them closer."""
+        vel = scene.agent_vel.copy()
+        followers_keep_distance(scene.agent_xy, vel, scene.agent_heading, scene.agent_length,
+                                scene.agent_width, scene.agent_kind, scene.agent_mask,
+                                self.ego_size, self.horizon)
+        return scene._replace(agent_vel=vel)
 
     def traffic(self, ego: EgoState, agents: list[Agent]) -> dict:
         """The Scene's stop-line and conflict-zone fields in the ego frame (padded)."""
@@ -325,6 +370,34 @@ class Perception:
         out = traffic_fields([], stops, zones)
         del out["agent_on_road"]
         return out
+
+
+def followers_keep_distance(xy: np.ndarray, vel: np.ndarray, heading: np.ndarray,
+                            length: np.ndarray, width: np.ndarray, kind: np.ndarray,
+                            mask: np.ndarray, ego_size: tuple[float, float],
+                            horizon: float) -> None:
+    """Cap, in place, the predicted velocity (A, 2) of a vehicle with the ego ahead in its
+    path (in the agent's own frame: a queue at an angle to a skewed ego counts) so that
+    it stops ``FOLLOW_GAP`` m behind the ego's current rear within ``horizon`` s.
+
+    The rear vehicle keeps its distance (StVO §4(1); SUMO's car-following does): with
+    the constant-velocity prediction a follower closing in on a braking or queued ego
+    would otherwise be a collision the ego can only flee from (off the road, into the
+    queue ahead), which is what it did at 1 s steps on the game scenarios."""
+    ln, w = ego_size
+    c, sn = np.cos(heading), np.sin(heading)
+    fwd = -(xy[:, 0] * c + xy[:, 1] * sn)  # the ego ahead of the agent along its heading
+    lat = xy[:, 0] * sn - xy[:, 1] * c
+    behind = (mask & (kind == KIND_VEHICLE) & (fwd > 0.0) & (np.abs(heading) < 0.6)
+              & (np.abs(lat) < 0.5 * (w + width) + 0.2))
+    if not behind.any():
+        return
+    gap = fwd - 0.5 * (ln + length) - FOLLOW_GAP
+    cap = np.maximum(gap, 0.0) / max(horizon, 1e-6)
+    along = vel[:, 0] * c + vel[:, 1] * sn
+    fast = behind & (along > cap)
+    if fast.any():
+        vel[fast] *= (cap[fast] / along[fast])[:, None]
 
 
 def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:

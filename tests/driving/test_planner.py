@@ -182,7 +182,11 @@ def test_rule_scale_multiplies_the_violation() -> None:
         Planner({"rules": [{"name": "progress", "scale": 0.0}]})
 
 
-def test_warm_start_starts_from_the_previous_plan_cold_start_does_not(planner) -> None:
+def test_starts_brake_follow_lanes_then_the_shifted_plan_warm_start_puts_it_first() -> None:
+    from lexsumo.driving.starts import shift_plan
+
+    planner = Planner(PlannerConfig.from_dict({**FAST, "starts": 4}))
+
     seen = []
     real = planner.solver
 
@@ -194,7 +198,7 @@ def test_warm_start_starts_from_the_previous_plan_cold_start_does_not(planner) -
     planner.solver = recording
     try:
         first = planner.plan(scene)
-        planner.plan(scene)  # cold (the paper's default): the same braking start again
+        second = planner.plan(scene)  # cold: braking first, the shifted plan among the starts
         object.__setattr__(planner.config, "warm_start", True)
         planner.plan(scene)
     finally:
@@ -202,12 +206,13 @@ def test_warm_start_starts_from_the_previous_plan_cold_start_does_not(planner) -
         planner.solver = real
     brake = np.tile([planner.config.vehicle.a_min, 0.0], 3)
     follow = lane_follow_start(planner._local(scene), 0.5, 3, planner.config.vehicle)
-    assert all(x.shape == (2, 6) for x in seen)  # start 0 (braking | previous plan), start 1
     np.testing.assert_array_equal(seen[0][0], brake)
+    np.testing.assert_array_equal(seen[0][1], follow)  # the nearest route lane
+    assert not any(np.allclose(x, shift_plan(first.u, 3)) for x in seen[0])  # no plan yet
     np.testing.assert_array_equal(seen[1][0], brake)
-    np.testing.assert_array_equal(seen[2][0], first.u.ravel())
-    for x in seen:
-        np.testing.assert_array_equal(x[1], follow)
+    assert any(np.allclose(x, shift_plan(first.u, 3)) for x in seen[1])
+    np.testing.assert_array_equal(seen[2][0], second.u.ravel())
+    assert all(len(x) <= planner.config.starts for x in seen)
 
 
 def test_lane_following_start_steers_along_a_curve_at_the_lane_speed() -> None:

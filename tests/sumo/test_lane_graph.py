@@ -33,19 +33,21 @@ class _Sumo:
         self.vehicle = _Veh(*args)
 
 
-def test_a_non_continuing_lane_is_drivable_from_it_but_not_entered_late():
+def test_a_non_continuing_lane_is_usable_from_it_but_not_entered_late():
+    from lexsumo.driving.scene import LANE_ROUTE, LANE_USABLE
+
     # (lane, length drivable without a lane change, occupation, offset, continues, next)
     best = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 150.0, 0.0, -1, False, ())]
-    pos = 10.0  # 140 m of e_1 remain: more than CHANGE_RESERVE, less than ENTER_RESERVE
-    assert lanes.CHANGE_RESERVE < 140.0 < lanes.ENTER_RESERVE
+    pos = 10.0  # 140 m of e_1 remain: less than ENTER_RESERVE
+    assert lanes.ENTER_RESERVE > 140.0
     on_it = lanes.best_lane_ok(_Sumo(best, pos, "e_1"), "ego")
-    assert on_it == {"e_0": True, "e_1": True}  # the ego's own lane: usable for 60 m more
+    assert on_it == {"e_0": LANE_ROUTE, "e_1": LANE_USABLE}  # its own lane: usable
     beside = lanes.best_lane_ok(_Sumo(best, pos, "e_0"), "ego")
-    assert beside == {"e_0": True, "e_1": False}  # no lane change into it this late
+    assert beside == {"e_0": LANE_ROUTE, "e_1": 0.0}  # no lane change into it this late
     far = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 400.0, 0.0, -1, False, ())]
-    assert lanes.best_lane_ok(_Sumo(far, pos, "e_0"), "ego")["e_1"]  # overtaking far out
-    end = lanes.best_lane_ok(_Sumo(best, 80.0, "e_1"), "ego")  # 70 m left: change back
-    assert end == {"e_0": True, "e_1": False}
+    assert lanes.best_lane_ok(_Sumo(far, pos, "e_0"), "ego")["e_1"] == LANE_USABLE
+    end = lanes.best_lane_ok(_Sumo(best, 145.0, "e_1"), "ego")  # 5 m left, still on it:
+    assert end == {"e_0": LANE_ROUTE, "e_1": LANE_USABLE}  # usable to its end, no flag flip
 
 
 def test_split_turns_use_the_whole_internal_chain():

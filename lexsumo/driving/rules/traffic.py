@@ -20,9 +20,10 @@ from lexsumo.driving.rules.geometry import (
     _point_segment,
     agent_positions,
     capsule_layout,
+    polyline_distance,
     split_rule,
 )
-from lexsumo.driving.scene import KIND_VEHICLE
+from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE
 
 
 def _front(states: Any, ego_length: float) -> Any:
@@ -31,17 +32,23 @@ def _front(states: Any, ego_length: float) -> Any:
     return states[:, :2] + 0.5 * ego_length * d
 
 
-def traffic_light(ego_length: float = 4.5, depth: float = 30.0, lat_margin: float = 0.25
-                  ) -> RuleFn:
-    """Do not cross an active stop line (red, or yellow while a stop is possible).
+def traffic_light(ego_length: float = 4.5, depth: float = 30.0, lat_margin: float = 0.25,
+                  decel: float = 4.5) -> RuleFn:
+    """Do not cross an active stop line (red, or yellow while a stop is possible), and
+    stay able to stop before it.
 
-    ``Σ_k Σ_s active_s · [|lat| <= hw_s + lat_margin, along < depth] · max(0, along)^2``
-    (m²) with ``(along, lat)`` the ego's front bumper in stop line s's frame (``along``
-    positive past the line in the approach's travel direction). Every lane of the
-    approach has its own line, so a red light cannot be run from an adjacent lane.
+    ``Σ_k Σ_s active_s · [|lat| <= hw_s + lat_margin, along < depth] ·
+    max(0, along + v_k² / (2 decel))^2`` (m²) with ``(along, lat)`` the ego's front bumper
+    in stop line s's frame (``along`` positive past the line in the approach's travel
+    direction). Every lane of the approach has its own line, so a red light cannot be run
+    from an adjacent lane. The braking distance at ``decel`` m/s² (0: none) makes the
+    1.5 s horizon see a red light the ego reaches only later (at 13.9 m/s a stop line
+    2 s ahead was planned through at full speed until the stop needed 6 m/s²).
     """
     _positive("depth", depth)
     _positive("lat_margin", lat_margin, True)
+    _positive("decel", decel, True)
+    inv = 0.0 if decel == 0 else 0.5 / decel
 
     def fn(states: Any, times: Any, scene: Any) -> Any:
         f = _front(states, ego_length)  # (K, 2)
@@ -50,7 +57,7 @@ def traffic_light(ego_length: float = 4.5, depth: float = 30.0, lat_margin: floa
         along = jnp.sum(q * d[None], axis=-1)
         lat = q[..., 1] * d[None, :, 0] - q[..., 0] * d[None, :, 1]
         gate = (jnp.abs(lat) <= scene.stop_half_width[None] + lat_margin) & (along < depth)
-        g = jnp.maximum(0.0, along)
+        g = jnp.maximum(0.0, along + inv * states[:, 3:4] ** 2)
         return jnp.sum(jnp.where(gate & (scene.stop_active[None] > 0.5), g * g, 0.0))
 
     return fn
@@ -135,25 +142,33 @@ def curve_speed(a_lat_max: float = 3.0) -> RuleFn:
 def progress_rate(margin: float = 1.0) -> RuleFn:
     """Progress as a rate: move along the route at the lane's desired speed.
 
-    ``Σ_k max(0, v_des - margin - v_k cos(ψ_k - θ_k))^2`` ((m/s)²): ``θ`` the direction
-    and ``v_des`` the speed (the route's anticipatory limit) of the nearest lane matching
-    the route. Zero while driving within ``margin`` m/s below the desired speed, so a
-    step can satisfy every rule; 0 without any route lane.
+    ``Σ_k max(0, v_des - margin - v_k cos(ψ_k - θ_k))^2`` ((m/s)²): ``θ_k`` the direction
+    of the route lane nearest sample k; ``v_des`` the speed (the route's anticipatory
+    limit) of the route lane nearest the ego at t = 0, fixed for the decision: taken at
+    the samples, driving on from a slow lane into a faster one raised the target and
+    made standing still the minimum (the ego stopped for 40 s after a turn on the
+    wheel's ``cross`` at 1 s steps). Zero while driving within ``margin`` m/s below the
+    desired speed, so a step can satisfy every rule; 0 without any route lane.
     """
     margin = _positive("margin", margin, True)
 
+    def fixed(times: Any, scene: Any) -> dict[str, Any]:
+        """``v_des`` (scalar): the speed of the route lane nearest the ego's start."""
+        ok = scene.lane_mask & (scene.lane_ok > LANE_DRIVABLE)
+        d0 = polyline_distance(jnp.zeros(2), scene.lane_xy, ok)  # (L,)
+        one = jnp.arange(d0.shape[0]) == jnp.argmin(d0)
+        v_des = jnp.sum(jnp.where(one, scene.lane_speed, 0.0))
+        return {"v_des": jnp.where(jnp.any(ok), v_des, 0.0), "ok": ok}
+
     def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
         dist, _, theta, _ = lane
-        ok = scene.lane_mask & (scene.lane_ok > 0.5)
-        dist = jnp.where(ok[None], dist, BIG)
+        dist = jnp.where(fx["ok"][None], dist, BIG)
         one = jnp.arange(dist.shape[1])[None] == jnp.argmin(dist, axis=1)[:, None]  # (K, L)
         th = jnp.sum(jnp.where(one, theta, 0.0), axis=1)
-        v_des = jnp.sum(jnp.where(one, scene.lane_speed[None], 0.0), axis=1)
-        v_des = jnp.where(jnp.any(ok), v_des, 0.0)
-        g = jnp.maximum(0.0, v_des - margin - states[:, 3] * jnp.cos(states[:, 2] - th))
+        g = jnp.maximum(0.0, fx["v_des"] - margin - states[:, 3] * jnp.cos(states[:, 2] - th))
         return jnp.sum(g * g)
 
-    return split_rule(core, uses_lane=True)
+    return split_rule(core, fixed, uses_lane=True)
 
 
 #: the traffic rulebook (docs/RULES.md), most important first: rule tables
