@@ -30,13 +30,15 @@ MAX_ZONES = 8  # right-of-way conflict zones
 KIND_PEDESTRIAN = 0
 KIND_VEHICLE = 1
 
-# lane_ok levels: the route continues from the lane / drivable but the route does not
-# continue from it (a lane ending before the route's turn: use it, but change back) /
-# not drivable (oncoming). Rules test ``> LANE_DRIVABLE`` and ``> LANE_PREFERRED``.
+# lane_ok levels: the route continues from the lane / drivable, the route does not
+# continue from it but its end is far / drivable, the ego must change to a route lane
+# before it ends (``route_lane`` rule) / not drivable (oncoming). Rules test
+# ``> LANE_DRIVABLE``; ``route_lane`` pulls off ``LANE_LEAVE`` lanes to ``> LANE_PREFERRED``.
 LANE_ROUTE = 1.0
 LANE_USABLE = 0.75
+LANE_LEAVE = 0.6
 LANE_DRIVABLE = 0.5  # threshold: drivable
-LANE_PREFERRED = 0.9  # threshold: a lane-centering target
+LANE_PREFERRED = 0.9  # threshold: a route lane
 
 ON_ROAD_UNKNOWN = -1.0  # agent_on_road: decide by distance to the lanes (paper)
 
@@ -58,7 +60,7 @@ class Scene(NamedTuple):
 
     lane_xy: np.ndarray  # (L, P, 2) centre polyline, ordered along the lane's travel direction
     lane_width: np.ndarray  # (L,) m
-    lane_ok: np.ndarray  # (L,) 1.0 route lane, 0.75 usable (route does not continue), 0 oncoming
+    lane_ok: np.ndarray  # (L,) 1 route lane, 0.75 usable, 0.6 leave soon, 0 oncoming (above)
     lane_speed: np.ndarray  # (L,) m/s speed limit
     lane_mask: np.ndarray  # (L,) bool, valid lanes
     agent_xy: np.ndarray  # (A, 2) m, footprint centre at t = 0

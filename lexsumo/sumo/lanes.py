@@ -2,9 +2,9 @@
 pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the ego frame.
 
 * ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is a route
-  lane if the route continues from it; one it does not continue from is usable
-  (drivable, not centred on) if the ego is on it, or while ``ENTER_RESERVE`` m remain
-  for a change into it.
+  lane if the route continues from it; one it does not continue from is usable if the
+  ego is on it (to be left ``CHANGE_RESERVE`` m before its end) or while
+  ``ENTER_RESERVE`` m remain for a change into it.
 * ``stop_line_rows``: every lane of the approach to the next traffic light gets a stop
   line at its end with the state of its link towards the route (any red link when the
   route does not continue from it); active on red, or on yellow while a stop at
@@ -24,10 +24,14 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.driving.scene import LANE_ROUTE, LANE_USABLE
+from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 from lexsumo.sumo.network import NetworkGeometry, project
 
+CHANGE_RESERVE = 80.0  # m before its end from which the ego leaves a non-continuing lane
 ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it
+STICKY_PAST = 1.0  # m past its line up to which a light SUMO dropped still binds
+STOP_BACK = 1.0  # m: a stop line lies this far before its lane's end (SUMO maps a front
+# bumper at the very end onto the junction and counts the light as passed)
 COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
 ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
 CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
@@ -35,31 +39,42 @@ RED = ("r", "u")
 
 
 def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
-    """Lane id -> ``lane_ok`` level (``scene.LANE_ROUTE`` / ``LANE_USABLE`` / 0) for the
-    lanes of the ego's current edge (getBestLanes).
+    """Lane id -> ``lane_ok`` level for the lanes of the ego's current (or, on a junction,
+    next) edge from ``vehicle.getBestLanes``.
 
-    A lane the route continues from is a route lane (1.0). One it does not continue from
-    is usable (drivable, not a lane-centering target; 0.75) while ``CHANGE_RESERVE`` m
-    of it remain if the ego is on it, and to its end after that (the ego must change back
-    before it ends: the lane stops at its stop line in the Scene, so standing at its end
-    is drivable and waiting for a gap is possible, never off-road by a flag flip); for a
-    lane change into it only while ``ENTER_RESERVE`` m remain, else 0: entering such a
-    lane shortly before the junction (a turn lane beside a queue, the straight lane where
-    a turn lane branches off) would leave the ego there to merge back late."""
+    A lane the route continues from without a lane change (``allowsContinuation`` and
+    ``offset`` 0) is a route lane (``LANE_ROUTE``); a lane that reaches the next edge
+    but needs a change later counts as not continuing (on the wheel's ``A10KW`` the
+    right lane leads onto a 2.3 m edge whose right lane does not go on: the ego kept
+    it into the junction and stood at its end). One it does not continue from: the ego's
+    own lane (on a junction: the lane its internal lane leads
+    to) is ``LANE_USABLE`` while more than ``CHANGE_RESERVE`` m of it remain, then
+    ``LANE_LEAVE`` (drivable, and the ``route_lane`` rule asks for the change back: no
+    flag flip under the ego, no stop at its end); another such lane is ``LANE_USABLE``
+    while ``ENTER_RESERVE`` m remain for a change into it, else 0: entering it shortly
+    before the junction (a turn lane beside a queue, the straight lane where a turn lane
+    branches off) would leave the ego there to merge back late."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
         cur = sumo.vehicle.getLaneID(ego_id)
     except Exception:  # noqa: BLE001 - off the road network (e.g. oncoming lane)
         return {}
+    if cur.startswith(":"):  # on a junction: best lanes are the next edge's
+        try:
+            links = sumo.lane.getLinks(cur)
+        except Exception:  # noqa: BLE001
+            links = []
+        cur, pos = (links[0][0] if links else cur), 0.0
     out = {}
     for b in best:
-        if bool(b[4]):
+        left = float(b[1]) - pos
+        if bool(b[4]) and int(b[3]) == 0:
             out[b[0]] = LANE_ROUTE
         elif b[0] == cur:
-            out[b[0]] = LANE_USABLE
+            out[b[0]] = LANE_USABLE if left > CHANGE_RESERVE else LANE_LEAVE
         else:
-            out[b[0]] = LANE_USABLE if float(b[1]) - pos > ENTER_RESERVE else 0.0
+            out[b[0]] = LANE_USABLE if left > ENTER_RESERVE else 0.0
     return out
 
 
@@ -75,23 +90,52 @@ def _link_state(links: list, state: str, lane: str, to_edge: str | None) -> str:
     return "y" if "y" in pick else (pick[0] if pick else "g")
 
 
+def _approach_rows(net: NetworkGeometry, links: list, state: str, approach: str,
+                   nxt: str | None, dist: float, v: float) -> list[dict]:
+    """The stop lines of every lane of ``approach`` (see :func:`stop_line_rows`)."""
+    out = []
+    for k in net.edge_lanes.get(approach, []):
+        lane = net.lanes[k]
+        s = _link_state(links, state, lane.id, nxt)
+        active = s in RED or (s == "y" and dist > v * v / (2 * COMFORT_DECEL))
+        a, b = lane.shape[-2], lane.shape[-1]
+        h = math.atan2(b[1] - a[1], b[0] - a[0])
+        back = min(STOP_BACK, 0.5 * float(np.hypot(*(b - a))))
+        out.append({"xy": b - back * np.array([math.cos(h), math.sin(h)]), "heading": h,
+                    "half_width": 0.5 * lane.width, "active": float(active)})
+    return out
+
+
+def _past(rows: list[dict], front: np.ndarray) -> float:
+    """How far (m) ``front (2,)`` is past the nearest of the stop lines ``rows``."""
+    d = min(rows, key=lambda r: float(np.hypot(*(front - r["xy"]))))
+    return float((front - d["xy"]) @ np.array([math.cos(d["heading"]), math.sin(d["heading"])]))
+
+
 def stop_line_rows(sumo: Any, net: NetworkGeometry, ego_id: str, route_edges: list[str],
-                   v: float, radius: float, cache: dict) -> list[dict]:
+                   v: float, radius: float, cache: dict, front: np.ndarray | None = None,
+                   memory: dict | None = None) -> list[dict]:
     """World-frame stop lines (``xy``, ``heading``, ``half_width``, ``active``) of every
     lane of the approach to each traffic light within ``radius`` m (``cache``: tls id ->
-    controlled links)."""
+    controlled links).
+
+    ``memory`` (tls id -> (approach, next edge), kept by the caller) and ``front`` (the
+    ego's front bumper, world m): a light SUMO no longer lists while the front is at most
+    ``STICKY_PAST`` m past its line keeps its lines with the current state. SUMO maps the
+    commanded pose by the front bumper; a front a few cm past the line is on the
+    junction for SUMO, ``getNextTLS`` drops the light and, on red, nothing held the ego
+    (bs3d at 1 s steps: it drove on through red)."""
     try:
         tls = sumo.vehicle.getNextTLS(ego_id)
     except Exception:  # noqa: BLE001
         return []
-    out = []
+    out, seen = [], set()
     for tid, link, dist, _st in tls:
         if dist > radius or dist < 0:
             continue
         links = cache.get(tid)
         if links is None:
             links = cache[tid] = [list(x) for x in sumo.trafficlight.getControlledLinks(tid)]
-        state = sumo.trafficlight.getRedYellowGreenState(tid)
         if link >= len(links) or not links[link]:
             continue
         approach = links[link][0][0].rsplit("_", 1)[0]
@@ -99,13 +143,21 @@ def stop_line_rows(sumo: Any, net: NetworkGeometry, ego_id: str, route_edges: li
         if approach in route_edges:
             i = route_edges.index(approach)
             nxt = route_edges[i + 1] if i + 1 < len(route_edges) else None
-        for k in net.edge_lanes.get(approach, []):
-            lane = net.lanes[k]
-            s = _link_state(links, state, lane.id, nxt)
-            active = s in RED or (s == "y" and dist > v * v / (2 * COMFORT_DECEL))
-            a, b = lane.shape[-2], lane.shape[-1]
-            out.append({"xy": b.copy(), "heading": math.atan2(b[1] - a[1], b[0] - a[0]),
-                        "half_width": 0.5 * lane.width, "active": float(active)})
+        state = sumo.trafficlight.getRedYellowGreenState(tid)
+        out += _approach_rows(net, links, state, approach, nxt, dist, v)
+        seen.add(tid)
+        if memory is not None:
+            memory[tid] = (approach, nxt)
+    if memory is None or front is None:
+        return out
+    for tid in [t for t in memory if t not in seen]:
+        approach, nxt = memory[tid]
+        state = sumo.trafficlight.getRedYellowGreenState(tid)
+        rows = _approach_rows(net, cache[tid], state, approach, nxt, 0.0, v)
+        if rows and _past(rows, front) <= STICKY_PAST:
+            out += rows
+        else:
+            del memory[tid]
     return out
 
 

@@ -112,6 +112,7 @@ class Perception:
         self.ego_size = (5.0, 1.8)  # m, (length, width): the controller sets SUMO's vType's
         self.horizon = 1.5  # s, the planner's: followers keep their distance over it
         self._tls_cache: dict = {}
+        self._tls_memory: dict = {}  # tls id -> (approach, next edge): see stop_line_rows
         self._foe_cache: dict = {}
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
@@ -197,8 +198,11 @@ class Perception:
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
-            s_c, _ = project(lane.shape, lane.s, xy)
-            poly = crop_polyline(lane.shape, lane.s, s_c - back, s_c + fwd)
+            shape, arc = lane.shape, lane.s
+            if lane.edge == self.route.edges[-1]:  # the route ends here: a straight run-out
+                shape, arc = run_out(shape, arc, fwd + LANE_BACK)
+            s_c, _ = project(shape, arc, xy)
+            poly = crop_polyline(shape, arc, s_c - back, s_c + fwd)
             c["xy"][row] = resample_polyline(poly, LANE_POINTS)
             # a junction's internal lanes lie inside its paved polygon (the Scene has no
             # junction shape): widened, so a turn's polyline kinks do not make every
@@ -349,8 +353,11 @@ class Perception:
 
     def traffic(self, ego: EgoState, agents: list[Agent]) -> dict:
         """The Scene's stop-line and conflict-zone fields in the ego frame (padded)."""
+        front = np.array([ego.x + 0.5 * self.ego_size[0] * math.cos(ego.yaw),
+                          ego.y + 0.5 * self.ego_size[0] * math.sin(ego.yaw)])
         stops = lanegraph.stop_line_rows(self.sumo, self.net, self.ego_id, self.route.edges,
-                                         ego.v, self.radius, self._tls_cache)
+                                         ego.v, self.radius, self._tls_cache, front,
+                                         self._tls_memory)
         vehicles = {a.id: (a.lane, a.x, a.y, math.hypot(a.vx, a.vy), a.length)
                     for a in agents if a.kind == KIND_VEHICLE}
         zones = lanegraph.yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,
@@ -370,6 +377,17 @@ class Perception:
         out = traffic_fields([], stops, zones)
         del out["agent_on_road"]
         return out
+
+
+def run_out(shape: np.ndarray, s: np.ndarray, length: float) -> tuple[np.ndarray, np.ndarray]:
+    """Polyline ``shape (K, 2)`` (arc lengths ``s``) extended ``length`` m straight on past
+    its end: the lanes of the route's last edge, so that arriving at speed at a network's
+    fringe is not a drive off its end (SUMO removes the ego there; the Scene did not
+    know and the last steps of arriving egos were off the drivable area)."""
+    seg = shape[-1] - shape[-2]
+    n = max(float(np.hypot(*seg)), 1e-9)
+    end = shape[-1] + length * seg / n
+    return np.vstack([shape, end]), np.append(s, s[-1] + length)
 
 
 def followers_keep_distance(xy: np.ndarray, vel: np.ndarray, heading: np.ndarray,

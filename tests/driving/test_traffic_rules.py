@@ -124,3 +124,50 @@ def test_safe_distance_curve_speed_right_of_way():
     assert float(row(st, t, zone)) > 0.0
     stop, _ = _straight(0.0)
     assert float(row(stop, t, zone)) == 0.0
+
+
+def test_red_light_binds_from_the_braking_distance_not_only_at_the_line():
+    # 13.9 m/s, line 30 m ahead: the front reaches x = 23 m within the horizon, short of
+    # the line, but a stop at 4.5 m/s² from the last sample needs 21 m more
+    stop = [{"xy": (30.0, 0.0), "heading": 0.0, "half_width": LANE_W / 2, "active": 1.0}]
+    scene = make_scene(_lanes(1), [], (60, 0), 13.9, stops=stop)
+    fn = _rule("traffic_light")
+    coast, t = _straight(13.9)
+    assert float(fn(coast, t, scene)) > 0.0
+    assert float(_rule("traffic_light", decel=0.0)(coast, t, scene)) == 0.0  # the old rule
+    v = np.maximum(13.9 - 4.5 * np.asarray(t), 0.0)  # braking at 4.5 m/s² from t = 0
+    x = np.cumsum(v * 0.1)
+    brake = jnp.asarray(np.stack([x, 0 * x, 0 * x, v], axis=1))
+    assert float(fn(brake, t, scene)) == 0.0
+
+
+def test_progress_rate_target_does_not_rise_with_a_faster_lane_ahead():
+    # the ego at the end of a slow junction lane (5 m/s), a 12 m/s lane starts at its nose:
+    # driving on must violate progress_rate less than standing (it stood for 40 s)
+    lanes = [{"xy": [[-20.0, 0.0], [0.5, 0.0]], "width": LANE_W, "ok": 1.0, "speed": 5.0},
+             {"xy": [[0.5, 0.0], [60.0, 0.0]], "width": LANE_W, "ok": 1.0, "speed": 12.0}]
+    scene = make_scene(lanes, [], (60, 0), 0.0)
+    fn = _rule("progress_rate")
+    t = np.arange(1, 16) * 0.1
+    v = 2.0 * t
+    go = jnp.asarray(np.stack([np.cumsum(v * 0.1), 0 * t, 0 * t, v], axis=1))
+    stand, _ = _straight(0.0)
+    assert float(fn(go, jnp.asarray(t), scene)) < float(fn(stand, jnp.asarray(t), scene))
+
+
+def test_route_lane_pulls_off_a_lane_to_leave_only():
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
+
+    fn = _rule("route_lane")
+    st, t = _straight(10.0, y=LANE_W)  # in lane 1 all along
+    for level, violated in ((LANE_LEAVE, True), (LANE_USABLE, False), (LANE_ROUTE, False)):
+        scene = make_scene(_lanes(2, ok=[LANE_ROUTE, level]), [], (60, 0), 10.0)
+        assert (float(fn(st, t, scene)) > 0.0) == violated, level
+    leave = make_scene(_lanes(2, ok=[LANE_ROUTE, LANE_LEAVE]), [], (60, 0), 10.0)
+    g = jax.grad(lambda s: fn(s, t, leave))(st)
+    assert float(g[:, 1].sum()) > 0.0  # moving right (towards lane 0) lowers it
+    in_route, _ = _straight(10.0, y=0.0)
+    assert float(fn(in_route, t, leave)) == 0.0
+    drivable = get_rule("drivable_area").fn
+    assert float(drivable(st, t, leave)) == 0.0  # a lane to leave is still drivable
+    assert float(_rule("lane_centering", lanes="ok")(st, t, leave)) == 0.0

@@ -33,8 +33,8 @@ class _Sumo:
         self.vehicle = _Veh(*args)
 
 
-def test_a_non_continuing_lane_is_usable_from_it_but_not_entered_late():
-    from lexsumo.driving.scene import LANE_ROUTE, LANE_USABLE
+def test_a_non_continuing_lane_is_usable_from_it_left_before_its_end_not_entered_late():
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 
     # (lane, length drivable without a lane change, occupation, offset, continues, next)
     best = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 150.0, 0.0, -1, False, ())]
@@ -47,7 +47,11 @@ def test_a_non_continuing_lane_is_usable_from_it_but_not_entered_late():
     far = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 400.0, 0.0, -1, False, ())]
     assert lanes.best_lane_ok(_Sumo(far, pos, "e_0"), "ego")["e_1"] == LANE_USABLE
     end = lanes.best_lane_ok(_Sumo(best, 145.0, "e_1"), "ego")  # 5 m left, still on it:
-    assert end == {"e_0": LANE_ROUTE, "e_1": LANE_USABLE}  # usable to its end, no flag flip
+    assert end == {"e_0": LANE_ROUTE, "e_1": LANE_LEAVE}  # drivable, change back (route_lane)
+    # reaches the next edge (continues) but needs a lane change later (offset 1)
+    later = [("e_0", 69.1, 0.0, 1, True, ()), ("e_1", 651.5, 0.0, 0, True, ())]
+    assert lanes.best_lane_ok(_Sumo(later, 5.0, "e_0"), "ego") == {"e_0": LANE_LEAVE,
+                                                                   "e_1": LANE_ROUTE}
 
 
 def test_split_turns_use_the_whole_internal_chain():

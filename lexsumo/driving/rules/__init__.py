@@ -8,7 +8,7 @@ the module in ``PlannerConfig(rule_modules=[...])``.
 
 Traffic rules (``traffic.py``, the ``traffic`` rulebook ``TRAFFIC_RULEBOOK``):
 ``traffic_light``, ``right_of_way``, ``safe_distance``, ``curve_speed``,
-``progress_rate``; order and rationale in docs/RULES.md.
+``route_lane``, ``progress_rate``; order and rationale in docs/RULES.md.
 """
 
 from lexsumo.driving.rules.driving import (  # noqa: F401
@@ -25,6 +25,7 @@ from lexsumo.driving.rules.traffic import (  # noqa: F401
     curve_speed,
     progress_rate,
     right_of_way,
+    route_lane,
     safe_distance,
     traffic_light,
 )

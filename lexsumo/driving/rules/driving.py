@@ -35,7 +35,7 @@ from lexsumo.driving.rules.geometry import (
     safe_norm,
     split_rule,
 )
-from lexsumo.driving.scene import KIND_PEDESTRIAN, LANE_PREFERRED
+from lexsumo.driving.scene import KIND_PEDESTRIAN, LANE_DRIVABLE
 
 RuleFn = Callable[[Any, Any, Any], Any]
 
@@ -212,7 +212,7 @@ def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
     def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
         dist, _ = _nearest_lane(lane)
         sel = scene.lane_mask if lanes == "any" else \
-            scene.lane_mask & (scene.lane_ok > LANE_PREFERRED)
+            scene.lane_mask & (scene.lane_ok > LANE_DRIVABLE)
         g = jnp.maximum(0.0, _min_over(dist, sel) - tol)
         return jnp.sum(g * g)
 

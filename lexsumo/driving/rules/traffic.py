@@ -23,7 +23,7 @@ from lexsumo.driving.rules.geometry import (
     polyline_distance,
     split_rule,
 )
-from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE
+from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE, LANE_LEAVE, LANE_PREFERRED
 
 
 def _front(states: Any, ego_length: float) -> Any:
@@ -86,9 +86,11 @@ def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
 
 def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.3,
                   ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
-    """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor.
+    """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor that
+    drives the ego's way (heading within 90° of the ego's).
 
-    ``Σ_k Σ_a [ahead, |lat| < (w_e + w_a)/2 + corridor] · max(0, d_min + τ v_k - gap)^2``
+    ``Σ_k Σ_a [ahead, |lat| < (w_e + w_a)/2 + corridor, same way] ·
+    max(0, d_min + τ v_k - gap)^2``
     (m²), ``gap`` = longitudinal distance in the ego's heading frame minus both half
     lengths. Constant-velocity agents as in ``avoid_collision``.
     """
@@ -110,7 +112,11 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         lat = -s * q[..., 0] + c * q[..., 1]
         gap = along - 0.5 * ego_length - 0.5 * scene.agent_length[None]
         inside = (jnp.abs(lat) < fx["lat_max"][None]) & (along > 0.0)
-        sel = inside & fx["veh"][None]
+        # a leader drives the ego's way: an oncoming or crossing vehicle in the corridor
+        # is avoid_collision's and right_of_way's (a turning ego swept its corridor over
+        # a car waiting on the opposite entry of the roundabout and stood for 30 s)
+        same_way = jnp.cos(scene.agent_heading[None] - states[:, 2:3]) > 0.0
+        sel = inside & same_way & fx["veh"][None]
         g = jnp.maximum(0.0, d_min + headway * states[:, 3:4] - gap)
         return jnp.sum(jnp.where(sel, g * g, 0.0))
 
@@ -137,6 +143,32 @@ def curve_speed(a_lat_max: float = 3.0) -> RuleFn:
         return jnp.sum(g * g)
 
     return fn
+
+
+def route_lane(tolerance: float = 0.1) -> RuleFn:
+    """Change to a lane the route continues from before the current one ends.
+
+    ``Σ_k [nearest drivable lane of sample k is LANE_LEAVE] · max(0, d_k - tol)^2`` (m²),
+    ``d_k`` the distance of the ego centre to the nearest route lane's centre line
+    (``lane_ok > LANE_PREFERRED``). Zero in a route lane or a lane whose end is still far
+    (``LANE_USABLE``), so a step can satisfy it; 0 without a route lane. Ranked above
+    ``lane_centering``: the lane change it asks for crosses between two centre lines,
+    which ``lane_centering`` alone would forbid for ever (standing at the end of the
+    wrong lane satisfies every rule but progress).
+    """
+    tol = _positive("tolerance", tolerance, True)
+
+    def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
+        dist = lane[0]  # (K, L)
+        drive = scene.lane_mask & (scene.lane_ok > LANE_DRIVABLE)
+        near = jnp.argmin(jnp.where(drive[None], dist, BIG), axis=1)  # (K,)
+        leave = jnp.abs(scene.lane_ok[near] - LANE_LEAVE) < 0.05
+        route = scene.lane_mask & (scene.lane_ok > LANE_PREFERRED)
+        d = jnp.min(jnp.where(route[None], dist, BIG), axis=1)
+        g = jnp.where(leave & jnp.any(route), jnp.maximum(0.0, d - tol), 0.0)
+        return jnp.sum(g * g)
+
+    return split_rule(core, uses_lane=True)
 
 
 def progress_rate(margin: float = 1.0) -> RuleFn:
@@ -180,12 +212,16 @@ TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     {"name": "safe_distance"},
     {"name": "speed_limit"},
     {"name": "curve_speed"},
-    {"name": "lane_centering", "lanes": "ok"},
+    {"name": "route_lane", "tolerance": 0.5},
+    # within 0.5 m of the centre: a 1.8 m car stays inside a 3.2 m lane; with the paper's
+    # 0.1 m, a turn's slight offset made standing still cheaper than driving on
+    {"name": "lane_centering", "lanes": "ok", "tolerance": 0.5},
     {"name": "progress_rate"},
 )
 TRAFFIC_RULES = tuple(r["name"] for r in TRAFFIC_RULEBOOK)
 
 for _name, _factory in (("traffic_light", traffic_light),
                         ("right_of_way", right_of_way), ("safe_distance", safe_distance),
-                        ("curve_speed", curve_speed), ("progress_rate", progress_rate)):
+                        ("curve_speed", curve_speed), ("route_lane", route_lane),
+                        ("progress_rate", progress_rate)):
     register_rule(_name, _factory, replace=True)
