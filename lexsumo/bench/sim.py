@@ -9,10 +9,12 @@ upkeep); ``realtime_factor`` = simulated s / wall s of the whole measured run.
 Targets (issue 4): perceive + actuate <= 1 ms per step; >= 50x real time on the
 infeasible jaywalker at 0.1 s steps.
 
-Overhead (:func:`overhead`): SUMO's ``bs3d`` game at demand scale 4 and 0.1 s steps, the
-same ego and 20 s window (10 s with ``--quick``) twice: plain libsumo with the
-controller's subscriptions (ego + vehicle / person context within 60 m, read every
-step) vs ``EgoController(method="sumo")``; ``ratio`` = lexsumo / plain ms per step.
+Overhead (:func:`overhead`): SUMO's ``grid6`` game at demand x6 (>= 200 vehicles in the
+network, the count printed) and ``bs3d`` at x4, 0.1 s steps, the same ego and 20 s
+window (10 s with ``--quick``): plain libsumo with the controller's subscriptions (ego
++ vehicle / person context within 60 m, read every step) vs
+``EgoController(method="sumo")``, ``REPS`` interleaved pairs, medians; ``ratio`` =
+lexsumo / plain ms per step; ``step`` = ``simulationStep`` alone.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
+REPS = 5  # interleaved (plain, lexsumo) pairs per overhead case
 
 # (scenario, method, replan_every, duration s, duration s with --quick or None: skipped)
 # durations count from the scenario's begin (the arterial's ego departs at 20 s)
@@ -74,29 +77,29 @@ def main(args: argparse.Namespace) -> int:
                   f"{r['perceive_ms']:.3f}  plan {r['plan_ms']:.2f}  actuate "
                   f"{r['actuate_ms']:.3f} ms/step  ({r['steps']} steps, {r['end_reason']})",
                   flush=True)
-    o = overhead(quick)
-    rows.append({"overhead": o})
-    print(f"overhead {o['config']} x{o['scale']:g} ({o['vehicles']} vehicles, ego {o['ego']}, "
-          f"{o['steps']} steps from {o['begin']:g} s): plain libsumo {o['plain_ms']:.2f} vs "
-          f"lexsumo --method sumo {o['lexsumo_ms']:.2f} ms/step, ratio {o['ratio']:.2f} "
-          f"(target <= 1.3)", flush=True)
+    for o in overhead(quick):
+        rows.append({"overhead": o})
+        print(f"overhead {o['case']} ({o['config']} x{o['scale']:g}, vehicles mean "
+              f"{o['vehicles_mean']:.0f} min {o['vehicles_min']}, ego {o['ego']}, {o['steps']} "
+              f"steps of 0.1 s from {o['begin']:g} s, median of {o['reps']}): plain libsumo "
+              f"{o['plain_ms']:.2f} (step {o['plain_sumo_ms']:.2f}) vs lexsumo --method sumo "
+              f"{o['lexsumo_ms']:.2f} (step {o['lexsumo_sumo_ms']:.2f}) ms/step, ratio "
+              f"{o['ratio']:.2f} (target <= 1.3)", flush=True)
     if getattr(args, "json", None):
         Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
     return 0
 
 
 # ----------------------------------------------------------------------- overhead
-def overhead(quick: bool = False) -> dict[str, Any]:
-    """Side by side on the same config, ego and window: plain libsumo with the same
-    subscriptions vs lexsumo ``--method sumo``; ``ratio`` = lexsumo / plain ms/step."""
-    from lexsumo.sumo.overhead import OVERHEAD_CASE, window
+def overhead(quick: bool = False) -> list[dict[str, Any]]:
+    """Per case of ``lexsumo.sumo.overhead.CASES`` (the >= 200-vehicle city first): plain
+    libsumo with the same subscriptions vs lexsumo ``--method sumo``, same config, ego and
+    window, ``REPS`` interleaved pairs, medians; ``ratio`` = lexsumo / plain ms/step."""
+    from lexsumo.sumo.overhead import CASES, compare
 
-    cfg, scale, begin, dur, dur_quick = OVERHEAD_CASE
-    steps = int(round((dur_quick if quick else dur) / 0.1))
+    out = []
     with tempfile.TemporaryDirectory(prefix="lexsumo-bench-overhead-") as tmp:
-        plain = window(False, Path(tmp), begin, steps)
-        lex = window(True, Path(tmp), begin, steps)
-    return {"config": cfg, "scale": scale, "begin": begin, "steps": steps,
-            "ego": lex["ego"], "vehicles": lex["vehicles"], "plain_ms": plain["ms_per_step"],
-            "lexsumo_ms": lex["ms_per_step"],
-            "ratio": lex["ms_per_step"] / max(plain["ms_per_step"], 1e-9)}
+        for i, case in enumerate(CASES):
+            out.append(compare(case, Path(tmp) / str(i), reps=2 if quick else REPS,
+                               quick=quick))
+    return out

@@ -39,6 +39,11 @@ PLANNABLE = ("passenger", "private", "taxi", "hov", "bus", "coach", "delivery", 
 WHEELBASE_SHARE = 0.6  # wheelbase / length: lexsumo's default car (2.7 m of 4.5 m)
 
 
+def ego_vars(tc: Any) -> list[int]:
+    """The ego's subscription's variables (``tc``: the module's constants)."""
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ROAD_ID, tc.VAR_ROUTE_INDEX]
+
+
 @dataclass(frozen=True)
 class VType:
     """The ego's SUMO vType, read at takeover: class, size m, accel / decel m/s², m/s, kg."""
@@ -159,8 +164,7 @@ class EgoLink:
         self.vtype = VType.read(self.sumo, self.ego_id)
         self.vtype.check_plannable(self.ego_id)
         self.vclass = self._vclass_given or self.vtype.vclass
-        v.subscribe(self.ego_id, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ROAD_ID,
-                                  tc.VAR_ROUTE_INDEX])
+        v.subscribe(self.ego_id, ego_vars(tc))
         self.length, self.width = self.vtype.length, self.vtype.width
         r = self._results()
         return self._pose(r), r[tc.VAR_ROUTE_INDEX]

@@ -1,28 +1,49 @@
 """Plain libsumo vs lexsumo's ``--method sumo`` on the same game config, ego and window.
 
 Used by ``lexsumo bench sim`` (the overhead ratio); here because only ``lexsumo/sumo/``
-talks to SUMO.
+talks to SUMO. Both loops make the same subscriptions (the ego's variables and the
+vehicle / person context within the radius, :func:`subscription_vars`), read them every
+step and count the vehicles in the network (``vehicle.getIDCount``) every step.
 """
 
 from __future__ import annotations
 
+import statistics
+import time
 from pathlib import Path
-from typing import Any
-
-#: (game .sumocfg, demand scale, window start s, window s, window s with --quick)
-OVERHEAD_CASE = ("bs3d.sumocfg", 4.0, 150.0, 20.0, 10.0)
+from typing import Any, NamedTuple
 
 
-def _start_game(cfg: str, scale: float, tmp: Path) -> Any:
-    """libsumo on a headless copy of SUMO's game ``cfg`` at 0.1 s steps."""
+class OverheadCase(NamedTuple):
+    """A game config at a demand scale and a measured window (s of simulated time)."""
+
+    label: str
+    cfg: str  # .sumocfg of the wheel's tools/game
+    scale: float  # SUMO's --scale (demand factor)
+    begin: float  # s, window start (the ego is picked then)
+    duration: float  # s, window length
+    duration_quick: float  # s, window length with --quick
+
+
+#: the >= 200-vehicle city: the 6x6 signalised grid at demand x6 (241-262 vehicles)
+CITY = OverheadCase("grid6 city", "grid6.sumocfg", 6.0, 150.0, 20.0, 10.0)
+#: the earlier case (Braunschweig, 64-68 vehicles)
+BS3D = OverheadCase("bs3d", "bs3d.sumocfg", 4.0, 150.0, 20.0, 10.0)
+CASES = (CITY, BS3D)
+RADIUS = 60.0  # m, the controller's default perception radius
+STEP = 0.1  # s
+
+
+def _start_game(case: OverheadCase, tmp: Path) -> Any:
+    """libsumo on a headless copy of SUMO's game config at 0.1 s steps."""
     import libsumo
 
     from lexsumo.sumo.session import headless_config, sumo_home
 
-    game = sumo_home() / "tools" / "game" / cfg
-    libsumo.start(["sumo", "-c", str(headless_config(game, tmp / cfg)), "--step-length",
-                   "0.1", "--no-step-log", "true", "--no-warnings", "true", "--seed", "7",
-                   "--scale", f"{scale:g}", "--collision.action", "warn"])
+    game = sumo_home() / "tools" / "game" / case.cfg
+    libsumo.start(["sumo", "-c", str(headless_config(game, tmp / case.cfg)), "--step-length",
+                   f"{STEP:g}", "--no-step-log", "true", "--no-warnings", "true", "--seed",
+                   "7", "--scale", f"{case.scale:g}", "--collision.action", "warn"])
     return libsumo
 
 
@@ -35,44 +56,79 @@ def _pick_ego(sumo: Any) -> str:
     raise RuntimeError("no passenger car on the road")
 
 
-def window(lexsumo_sumo: bool, tmp: Path, begin: float, steps: int) -> dict[str, Any]:
-    """ms per SUMO step over ``steps`` steps from ``begin`` s: plain libsumo with the
-    controller's subscriptions (ego + vehicle / person context within 60 m, read every
-    step), or lexsumo's ``EgoController(method="sumo")`` on the same ego."""
-    import time
+def subscription_vars(tc: Any) -> tuple[list[int], list[int], list[int]]:
+    """The controller's subscriptions: (ego, context vehicle, context person) variables."""
+    from lexsumo.sumo.egolink import ego_vars
+    from lexsumo.sumo.perceive import person_vars, vehicle_vars
 
-    cfg, scale = OVERHEAD_CASE[0], OVERHEAD_CASE[1]
-    sumo = _start_game(cfg, scale, tmp)
+    return ego_vars(tc), vehicle_vars(tc), person_vars(tc)
+
+
+def _subscribe_plain(sumo: Any, ego: str) -> None:
+    tc = sumo.constants
+    ev, vv, pv = subscription_vars(tc)
+    sumo.vehicle.subscribe(ego, ev)
+    sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, RADIUS, vv)
+    sumo.vehicle.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, RADIUS, pv)
+
+
+def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dict[str, Any]:
+    """One loop of ``steps`` SUMO steps from ``case.begin``: plain libsumo reading the
+    subscriptions, or ``EgoController(method="sumo")`` on the same ego. ``ms_per_step``
+    (whole loop), ``sumo_ms`` (``simulationStep`` alone), vehicles mean / min."""
+    sumo = _start_game(case, tmp)
     try:
-        while sumo.simulation.getTime() < begin - 1e-9:
+        while sumo.simulation.getTime() < case.begin - 1e-9:
             sumo.simulationStep()
-        ego, n_veh = _pick_ego(sumo), sumo.vehicle.getIDCount()
-        tc, ctrl = sumo.constants, None
+        ego, ctrl = _pick_ego(sumo), None
         if lexsumo_sumo:
             from lexsumo.sumo.controller import EgoController
 
             ctrl = EgoController(ego, None, sumo_module=sumo, method="sumo",
-                                 extend_route=True)
+                                 extend_route=True, radius=RADIUS)
             ctrl.step()  # takeover (network parse, subscriptions, compile): not timed
         else:
-            sumo.vehicle.subscribe(ego, [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED,
-                                         tc.VAR_ROAD_ID, tc.VAR_ROUTE_INDEX])
-            sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, 60.0, [
-                tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH,
-                tc.VAR_VEHICLECLASS])
-            sumo.vehicle.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, 60.0, [
-                tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
-        t0 = time.perf_counter()
+            _subscribe_plain(sumo, ego)
+        counts, sim = [], 0.0
+        clock = time.perf_counter
+        t0 = clock()
         for _ in range(steps):
+            ts = clock()
             sumo.simulationStep()
-            if ctrl is not None and not ctrl.finished:
-                ctrl.step()
-            elif ctrl is None:
+            sim += clock() - ts
+            counts.append(sumo.vehicle.getIDCount())
+            if ctrl is None:
                 sumo.vehicle.getSubscriptionResults(ego)
                 sumo.vehicle.getContextSubscriptionResults(ego)
-        ms = (time.perf_counter() - t0) * 1e3 / steps
+            elif not ctrl.finished:
+                ctrl.step()
+        ms = (clock() - t0) * 1e3 / steps
         if ctrl is not None:
             ctrl.close()
-        return {"ego": ego, "vehicles": n_veh, "ms_per_step": ms}
+        return {"ego": ego, "vehicles_mean": statistics.fmean(counts),
+                "vehicles_min": min(counts), "ms_per_step": ms, "sumo_ms": sim * 1e3 / steps}
     finally:
         sumo.close()
+
+
+def compare(case: OverheadCase, tmp: Path, reps: int = 3, quick: bool = False
+            ) -> dict[str, Any]:
+    """``reps`` interleaved pairs (plain, lexsumo) of :func:`window`: medians."""
+    steps = int(round((case.duration_quick if quick else case.duration) / STEP))
+    runs: dict[bool, list[dict]] = {False: [], True: []}
+    for i in range(reps):
+        for lex in (False, True):
+            runs[lex].append(window(case, lex, tmp / f"{i}-{int(lex)}", steps))
+
+    def med(lex: bool, key: str) -> float:
+        return statistics.median(r[key] for r in runs[lex])
+
+    plain, lex = med(False, "ms_per_step"), med(True, "ms_per_step")
+    return {"case": case.label, "config": case.cfg, "scale": case.scale, "begin": case.begin,
+            "steps": steps, "reps": reps, "ego": runs[True][0]["ego"],
+            "vehicles_mean": runs[True][0]["vehicles_mean"],
+            "vehicles_min": runs[True][0]["vehicles_min"],
+            "plain_ms": plain, "lexsumo_ms": lex, "ratio": lex / max(plain, 1e-9),
+            "plain_sumo_ms": med(False, "sumo_ms"), "lexsumo_sumo_ms": med(True, "sumo_ms"),
+            "all_ratios": [b["ms_per_step"] / max(a["ms_per_step"], 1e-9)
+                           for a, b in zip(runs[False], runs[True], strict=True)]}

@@ -61,6 +61,19 @@ LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short 
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
 
 
+def vehicle_vars(tc: Any) -> list[int]:
+    """The vehicle context subscription's variables (``tc``: the module's constants)."""
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH,
+            tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION]
+
+
+def person_vars(tc: Any) -> list[int]:
+    """The person context subscription's variables. No VAR_LENGTH/VAR_WIDTH: libsumo
+    1.28 files them under the person's type id in context results; the Scene uses
+    PERSON_SIZE instead."""
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID, tc.VAR_VEHICLE]
+
+
 @dataclass
 class Agent:
     """One perceived agent, world frame: footprint centre m, heading rad, velocity m/s."""
@@ -117,13 +130,7 @@ class Perception:
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         tc = sumo.constants
-        self._veh_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH,
-                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID,
-                          tc.VAR_LANEPOSITION]
-        # persons: no VAR_LENGTH/VAR_WIDTH (libsumo 1.28 files them under the person's
-        # type id in context results); the Scene uses PERSON_SIZE instead
-        self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID,
-                          tc.VAR_VEHICLE]
+        self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
         self._tc = tc
 
     def subscribe(self) -> None:
