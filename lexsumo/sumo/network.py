@@ -351,9 +351,9 @@ def crop_polyline(shape: np.ndarray, s: np.ndarray, s0: float, s1: float) -> np.
 
 def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:
     """Arc length and signed lateral offset (+ left) of point ``p`` on polyline ``shape``."""
-    seg = np.hstack([shape[:-1], shape[1:]])
-    d = _point_seg_dist(p, seg)
-    k = int(np.argmin(d))
+    k = 0  # one segment (a straight lane): the nearest without the distances
+    if len(shape) > 2:
+        k = int(np.argmin(_point_seg_dist(p, np.hstack([shape[:-1], shape[1:]]))))
     a, b = shape[k], shape[k + 1]
     ab = b - a
     L = float(np.hypot(*ab)) or 1e-9

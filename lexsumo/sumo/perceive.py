@@ -222,11 +222,16 @@ class Perception:
         return c
 
     # ----------------------------------------------------------------- agents
-    def agents(self, ego: EgoState, t: float) -> tuple[list[Agent], int]:
-        """Agents within the radius (world frame), nearest first, and their count."""
+    def agents(self, ego: EgoState, t: float, keep: int | None = None
+               ) -> tuple[list[Agent], int]:
+        """Agents within the radius (world frame), nearest first (the first ``keep``, all
+        if None), and the count of all. A vehicle's lane-following velocity
+        (:meth:`_lane_velocity`) and a person's ``on_road`` are computed for the kept ones
+        only."""
         res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         tc = self._tc
         out: list[Agent] = []
+        lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
         seen: dict[str, tuple[float, float, float]] = {}
         for aid, r in res.items():
             if aid == self.ego_id or tc.VAR_POSITION not in r:
@@ -236,19 +241,17 @@ class Perception:
             c, s = math.cos(yaw), math.sin(yaw)
             speed = r[tc.VAR_SPEED]
             lane_id = r.get(tc.VAR_LANE_ID, "")
-            on_road = -1.0
             if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
                 x, y = centre_from_front(px, py, yaw, length)
-                vx, vy = self._lane_velocity(lane_id, r.get(tc.VAR_LANEPOSITION), speed,
-                                             (speed * c, speed * s))
+                vx, vy = speed * c, speed * s
+                lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
                 if r.get(tc.VAR_VEHICLE, ""):
                     continue  # riding in a vehicle: not a pedestrian
                 x, y = px, py
-                on_road = lanegraph.person_on_road(self.net, lane_id, np.array([x, y]))
                 prev = self._prev_person.get(aid)
                 if prev is not None and t - prev[0] > 1e-9:
                     vx, vy = (x - prev[1]) / (t - prev[0]), (y - prev[2]) / (t - prev[0])
@@ -258,11 +261,17 @@ class Perception:
                 length = width = PERSON_SIZE
                 mass, kind = PERSON_MASS, KIND_PEDESTRIAN
             d = math.hypot(x - ego.x, y - ego.y)
-            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d,
-                             lane_id, on_road))
+            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d, lane_id))
         self._prev_person = seen
         out.sort(key=lambda a: (a.dist, a.id))
-        return out, len(out)
+        n = len(out)
+        out = out if keep is None else out[:keep]
+        for a in out:
+            if a.kind == KIND_VEHICLE:
+                a.vx, a.vy = self._lane_velocity(*lazy[a.id])
+            else:
+                a.on_road = lanegraph.person_on_road(self.net, a.lane, np.array([a.x, a.y]))
+        return out, n
 
     def _lane_velocity(self, lane_id: str, pos: float | None, speed: float,
                        heading_vel: tuple[float, float]) -> tuple[float, float]:
@@ -286,7 +295,12 @@ class Perception:
             seg = shape[-1] - shape[-2]
             return shape[-1] + (q - sl[-1]) * seg / max(float(np.hypot(*seg)), 1e-9)
 
-        chord = at(s1) - at(s0)
+        if s1 <= sl[-1]:  # both on the lane: one interpolation per axis (same values)
+            q = np.array([s0, s1])
+            xs, ys = np.interp(q, sl, shape[:, 0]), np.interp(q, sl, shape[:, 1])
+            chord = np.array([xs[1] - xs[0], ys[1] - ys[0]])
+        else:
+            chord = at(s1) - at(s0)
         n = float(np.hypot(*chord))
         if n < 1e-6:
             return heading_vel
@@ -308,9 +322,8 @@ class Perception:
         s_ego, lat = self.route.project(xy)
         lw = self._lanes_world(xy)
         lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
-        agents, n = self.agents(ego, t)
         extra = [e for e in (extra or []) if self.stop_walls]
-        agents = agents[: MAX_AGENTS - len(extra)]
+        agents, n = self.agents(ego, t, MAX_AGENTS - len(extra))
         A = MAX_AGENTS
         a_xy, a_vel = np.zeros((A, 2)), np.zeros((A, 2))
         a_head, a_len, a_wid = np.zeros(A), np.full(A, 0.5), np.full(A, 0.5)
