@@ -41,8 +41,12 @@ from lexsumo.driving.scene import (
 )
 from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
+from lexsumo.sumo.footprints import FOLLOW_GAP, followers_keep_distance, footprints_overlap
 from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project
 from lexsumo.sumo.route import RoutePath
+
+__all__ = ["Agent", "FOLLOW_GAP", "Perceived", "Perception", "followers_keep_distance",
+           "footprints_overlap", "person_vars", "vehicle_vars"]
 
 PERSON_MASS = 75.0  # kg
 PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person
@@ -56,7 +60,6 @@ DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
-FOLLOW_GAP = 1.0  # m a follower is predicted to keep behind the ego's rear (StVO §4)
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
 
@@ -390,59 +393,3 @@ class Perception:
         out = traffic_fields([], stops, zones)
         del out["agent_on_road"]
         return out
-
-
-def followers_keep_distance(xy: np.ndarray, vel: np.ndarray, heading: np.ndarray,
-                            length: np.ndarray, width: np.ndarray, kind: np.ndarray,
-                            mask: np.ndarray, ego_size: tuple[float, float],
-                            horizon: float) -> None:
-    """Cap, in place, the predicted velocity (A, 2) of a vehicle with the ego ahead in its
-    path (in the agent's own frame: a queue at an angle to a skewed ego counts) so that
-    it stops ``FOLLOW_GAP`` m behind the ego's current rear within ``horizon`` s.
-
-    The rear vehicle keeps its distance (StVO §4(1); SUMO's car-following does): with
-    the constant-velocity prediction a follower closing in on a braking or queued ego
-    would otherwise be a collision the ego can only flee from (off the road, into the
-    queue ahead), which is what it did at 1 s steps on the game scenarios."""
-    ln, w = ego_size
-    c, sn = np.cos(heading), np.sin(heading)
-    fwd = -(xy[:, 0] * c + xy[:, 1] * sn)  # the ego ahead of the agent along its heading
-    lat = xy[:, 0] * sn - xy[:, 1] * c
-    behind = (mask & (kind == KIND_VEHICLE) & (fwd > 0.0) & (np.abs(heading) < 0.6)
-              & (np.abs(lat) < 0.5 * (w + width) + 0.2))
-    if not behind.any():
-        return
-    gap = fwd - 0.5 * (ln + length) - FOLLOW_GAP
-    cap = np.maximum(gap, 0.0) / max(horizon, 1e-6)
-    along = vel[:, 0] * c + vel[:, 1] * sn
-    fast = behind & (along > cap)
-    if fast.any():
-        vel[fast] *= (cap[fast] / along[fast])[:, None]
-
-
-def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:
-    """True if the ego's rectangle overlaps any agent's (separating-axis test)."""
-    if not agents:
-        return False
-
-    def corners(x, y, h, ln, w):
-        c, s = math.cos(h), math.sin(h)
-        dx = np.array([0.5, 0.5, -0.5, -0.5]) * ln
-        dy = np.array([0.5, -0.5, -0.5, 0.5]) * w
-        return np.stack([x + c * dx - s * dy, y + s * dx + c * dy], axis=1)
-
-    e = corners(ego.x, ego.y, ego.yaw, length, width)
-    for a in agents:
-        if a.dist > 0.5 * math.hypot(length, width) + 0.5 * math.hypot(a.length, a.width):
-            continue
-        b = corners(a.x, a.y, a.heading, a.length, a.width)
-        separated = False
-        for h in (ego.yaw, ego.yaw + math.pi / 2, a.heading, a.heading + math.pi / 2):
-            axis = np.array([math.cos(h), math.sin(h)])
-            pe, pb = e @ axis, b @ axis
-            if pe.max() < pb.min() or pb.max() < pe.min():
-                separated = True
-                break
-        if not separated:
-            return True
-    return False
