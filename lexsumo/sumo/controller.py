@@ -41,8 +41,8 @@ made). Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed",
 ``end_reason = "arrived"``. In sumo-gui (traci) :mod:`lexsumo.sumo.gui` shows the plans.
 
 Modules: ``egolink`` (vType, takeover, commands, faults, route extension), ``perceive``
-(Scene), ``signals`` (red lights), ``observer`` (the ``sumo`` method, records),
-``convert`` (poses, frames, schedule), ``gui``; the bicycle step is ``dynamics.step_np``.
+(Scene), ``signals`` (red lights), ``observer`` (``sumo`` method, records), ``convert``
+(poses, frames, schedule), ``gui``.
 """
 
 from __future__ import annotations
@@ -175,15 +175,8 @@ class EgoController:
         """The ego's SUMO vehicle class ("" before takeover)."""
         return self.link.vclass
 
-    @property
-    def length(self) -> float:
-        """m, the ego's length (SUMO's, read at takeover)."""
-        return self.link.length
-
-    @property
-    def width(self) -> float:
-        """m, the ego's width (SUMO's, read at takeover)."""
-        return self.link.width
+    length = property(lambda self: self.link.length, doc="m, the ego's length (its vType's)")
+    width = property(lambda self: self.link.width, doc="m, the ego's width (its vType's)")
 
     # ---------------------------------------------------------------- takeover
     def _takeover(self, t: float) -> None:
@@ -203,13 +196,12 @@ class EgoController:
         self.state = st
         self.route = self.link.route_from(idx)
         self.route.project(np.array([st.x, st.y]), window=1e9)
+        cfg = getattr(self.planner, "config", None)
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
-                                     self.vclass)
+                                     self.vclass, (self.length, self.width),
+                                     float(getattr(cfg, "horizon", 1.5)))
         # the traffic rulebook's traffic_light rule has the stop lines: no extra wall
         self.perception.stop_walls = "traffic_light" not in self.rule_names
-        self.perception.ego_size = (self.length, self.width)
-        cfg = getattr(self.planner, "config", None)
-        self.perception.horizon = float(getattr(cfg, "horizon", 1.5))
         self.perception.subscribe()
         self._compile(t)
         if not self.observe:

@@ -349,11 +349,20 @@ def crop_polyline(shape: np.ndarray, s: np.ndarray, s0: float, s1: float) -> np.
     return np.stack([np.interp(ss, s, shape[:, 0]), np.interp(ss, s, shape[:, 1])], axis=1)
 
 
+def run_out(shape: np.ndarray, s: np.ndarray, length: float) -> tuple[np.ndarray, np.ndarray]:
+    """Polyline ``shape (K, 2)`` (arc lengths ``s``) extended ``length`` m straight on past
+    its end: ``(shape (K+1, 2), s (K+1,))``."""
+    seg = shape[-1] - shape[-2]
+    n = max(float(np.hypot(*seg)), 1e-9)
+    end = shape[-1] + length * seg / n
+    return np.vstack([shape, end]), np.append(s, s[-1] + length)
+
+
 def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:
     """Arc length and signed lateral offset (+ left) of point ``p`` on polyline ``shape``."""
-    seg = np.hstack([shape[:-1], shape[1:]])
-    d = _point_seg_dist(p, seg)
-    k = int(np.argmin(d))
+    k = 0  # one segment (a straight lane): the nearest without the distances
+    if len(shape) > 2:
+        k = int(np.argmin(_point_seg_dist(p, np.hstack([shape[:-1], shape[1:]]))))
     a, b = shape[k], shape[k + 1]
     ab = b - a
     L = float(np.hypot(*ab)) or 1e-9

@@ -41,8 +41,17 @@ from lexsumo.driving.scene import (
 )
 from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
-from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project
+from lexsumo.sumo.footprints import (
+    FOLLOW_GAP,
+    followers_keep_distance,
+    footprints_overlap,
+    lane_velocity,
+)
+from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project, run_out
 from lexsumo.sumo.route import RoutePath
+
+__all__ = ["Agent", "FOLLOW_GAP", "Perceived", "Perception", "followers_keep_distance",
+           "footprints_overlap", "person_vars", "vehicle_vars"]
 
 PERSON_MASS = 75.0  # kg
 PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person
@@ -54,11 +63,26 @@ MASS_BY_VCLASS = {
 }
 DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
+JOINT_RUN = 2.0  # m a lane runs on straight past its joint with the next Scene lane: the
+# outer corner of a car crossing a kinked joint lies in neither lane (A10KW's left exit:
+# no motion from standstill stayed on the drivable area, the ego stood for good)
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
-FOLLOW_GAP = 1.0  # m a follower is predicted to keep behind the ego's rear (StVO §4)
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
+
+
+def vehicle_vars(tc: Any) -> list[int]:
+    """The vehicle context subscription's variables (``tc``: the module's constants)."""
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH,
+            tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION]
+
+
+def person_vars(tc: Any) -> list[int]:
+    """The person context subscription's variables. No VAR_LENGTH/VAR_WIDTH: libsumo
+    1.28 files them under the person's type id in context results; the Scene uses
+    PERSON_SIZE instead."""
+    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID, tc.VAR_VEHICLE]
 
 
 @dataclass
@@ -103,14 +127,16 @@ class Perception:
         route: RoutePath,
         radius: float = 60.0,
         vclass: str = "passenger",
+        ego_size: tuple[float, float] = (5.0, 1.8),
+        horizon: float = 1.5,
     ) -> None:
         self.sumo, self.net, self.ego_id, self.route = sumo, net, ego_id, route
         self.radius, self.vclass = float(radius), vclass
         self.ok_lanes = net.route_lanes(route.edges, strict=True)
         self._route_profile()
         self.stop_walls = True  # pass the controller's red-light walls (paper rulebook)
-        self.ego_size = (5.0, 1.8)  # m, (length, width): the controller sets SUMO's vType's
-        self.horizon = 1.5  # s, the planner's: followers keep their distance over it
+        self.ego_size = ego_size  # m, (length, width): SUMO's vType's
+        self.horizon = horizon  # s, the planner's: agents are predicted over it
         self._tls_cache: dict = {}
         self._tls_memory: dict = {}  # tls id -> (approach, next edge): see stop_line_rows
         self._foe_cache: dict = {}
@@ -118,13 +144,7 @@ class Perception:
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         tc = sumo.constants
-        self._veh_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH,
-                          tc.VAR_WIDTH, tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID,
-                          tc.VAR_LANEPOSITION]
-        # persons: no VAR_LENGTH/VAR_WIDTH (libsumo 1.28 files them under the person's
-        # type id in context results); the Scene uses PERSON_SIZE instead
-        self._per_vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID,
-                          tc.VAR_VEHICLE]
+        self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
         self._tc = tc
 
     def subscribe(self) -> None:
@@ -196,11 +216,14 @@ class Perception:
         s_now = self.route._last_s
         best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # current edge: continues?
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
+        starts = [self.net.lanes[idx[k]].shape[0] for k in order]
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
             shape, arc = lane.shape, lane.s
             if lane.edge == self.route.edges[-1]:  # the route ends here: a straight run-out
                 shape, arc = run_out(shape, arc, fwd + LANE_BACK)
+            elif any(float(np.hypot(*(shape[-1] - p))) < 0.1 for p in starts):
+                shape, arc = run_out(shape, arc, JOINT_RUN)  # a joint with the next lane
             s_c, _ = project(shape, arc, xy)
             poly = crop_polyline(shape, arc, s_c - back, s_c + fwd)
             c["xy"][row] = resample_polyline(poly, LANE_POINTS)
@@ -219,11 +242,16 @@ class Perception:
         return c
 
     # ----------------------------------------------------------------- agents
-    def agents(self, ego: EgoState, t: float) -> tuple[list[Agent], int]:
-        """Agents within the radius (world frame), nearest first, and their count."""
+    def agents(self, ego: EgoState, t: float, keep: int | None = None
+               ) -> tuple[list[Agent], int]:
+        """Agents within the radius (world frame), nearest first (the first ``keep``, all
+        if None), and the count of all. A vehicle's lane-following velocity
+        (:meth:`_lane_velocity`) and a person's ``on_road`` are computed for the kept ones
+        only."""
         res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         tc = self._tc
         out: list[Agent] = []
+        lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
         seen: dict[str, tuple[float, float, float]] = {}
         for aid, r in res.items():
             if aid == self.ego_id or tc.VAR_POSITION not in r:
@@ -233,19 +261,17 @@ class Perception:
             c, s = math.cos(yaw), math.sin(yaw)
             speed = r[tc.VAR_SPEED]
             lane_id = r.get(tc.VAR_LANE_ID, "")
-            on_road = -1.0
             if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
                 x, y = centre_from_front(px, py, yaw, length)
-                vx, vy = self._lane_velocity(lane_id, r.get(tc.VAR_LANEPOSITION), speed,
-                                             (speed * c, speed * s))
+                vx, vy = speed * c, speed * s
+                lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
                 if r.get(tc.VAR_VEHICLE, ""):
                     continue  # riding in a vehicle: not a pedestrian
                 x, y = px, py
-                on_road = lanegraph.person_on_road(self.net, lane_id, np.array([x, y]))
                 prev = self._prev_person.get(aid)
                 if prev is not None and t - prev[0] > 1e-9:
                     vx, vy = (x - prev[1]) / (t - prev[0]), (y - prev[2]) / (t - prev[0])
@@ -255,39 +281,22 @@ class Perception:
                 length = width = PERSON_SIZE
                 mass, kind = PERSON_MASS, KIND_PEDESTRIAN
             d = math.hypot(x - ego.x, y - ego.y)
-            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d,
-                             lane_id, on_road))
+            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d, lane_id))
         self._prev_person = seen
         out.sort(key=lambda a: (a.dist, a.id))
-        return out, len(out)
+        n = len(out)
+        out = out if keep is None else out[:keep]
+        for a in out:
+            if a.kind == KIND_VEHICLE:
+                a.vx, a.vy = self._lane_velocity(*lazy[a.id])
+            else:
+                a.on_road = lanegraph.person_on_road(self.net, a.lane, np.array([a.x, a.y]))
+        return out, n
 
     def _lane_velocity(self, lane_id: str, pos: float | None, speed: float,
                        heading_vel: tuple[float, float]) -> tuple[float, float]:
-        """A vehicle's predicted velocity (world, m/s): the chord of its lane's centre line
-        over the distance it drives in ``horizon`` s from its lane position, so that a
-        vehicle on a curved or angled lane beside the ego is predicted along its lane, not
-        along its momentary heading across the ego's path (as a bus on the lane merging
-        beside the ego at fkk_in's red light was). Its heading's velocity when the lane
-        or position is unknown, or the vehicle hardly moves."""
-        k = self.net.lane_index.get(lane_id)
-        if k is None or pos is None or speed < 0.5 or pos < 0.0:
-            return heading_vel
-        lane = self.net.lanes[k]
-        shape, sl = lane.shape, lane.s
-        d = speed * self.horizon
-        s0, s1 = min(pos, sl[-1]), pos + d
-
-        def at(q: float) -> np.ndarray:
-            if q <= sl[-1]:
-                return np.array([np.interp(q, sl, shape[:, 0]), np.interp(q, sl, shape[:, 1])])
-            seg = shape[-1] - shape[-2]
-            return shape[-1] + (q - sl[-1]) * seg / max(float(np.hypot(*seg)), 1e-9)
-
-        chord = at(s1) - at(s0)
-        n = float(np.hypot(*chord))
-        if n < 1e-6:
-            return heading_vel
-        return speed * chord[0] / n, speed * chord[1] / n
+        """:func:`lexsumo.sumo.footprints.lane_velocity` over this Perception's horizon."""
+        return lane_velocity(self.net, self.horizon, lane_id, pos, speed, heading_vel)
 
     # ------------------------------------------------------------------ scene
     def perceive(self, ego: EgoState, t: float, extra: list[dict] | None = None) -> Perceived:
@@ -305,9 +314,8 @@ class Perception:
         s_ego, lat = self.route.project(xy)
         lw = self._lanes_world(xy)
         lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
-        agents, n = self.agents(ego, t)
         extra = [e for e in (extra or []) if self.stop_walls]
-        agents = agents[: MAX_AGENTS - len(extra)]
+        agents, n = self.agents(ego, t, MAX_AGENTS - len(extra))
         A = MAX_AGENTS
         a_xy, a_vel = np.zeros((A, 2)), np.zeros((A, 2))
         a_head, a_len, a_wid = np.zeros(A), np.full(A, 0.5), np.full(A, 0.5)
@@ -377,70 +385,3 @@ class Perception:
         out = traffic_fields([], stops, zones)
         del out["agent_on_road"]
         return out
-
-
-def run_out(shape: np.ndarray, s: np.ndarray, length: float) -> tuple[np.ndarray, np.ndarray]:
-    """Polyline ``shape (K, 2)`` (arc lengths ``s``) extended ``length`` m straight on past
-    its end: the lanes of the route's last edge, so that arriving at speed at a network's
-    fringe is not a drive off its end (SUMO removes the ego there; the Scene did not
-    know and the last steps of arriving egos were off the drivable area)."""
-    seg = shape[-1] - shape[-2]
-    n = max(float(np.hypot(*seg)), 1e-9)
-    end = shape[-1] + length * seg / n
-    return np.vstack([shape, end]), np.append(s, s[-1] + length)
-
-
-def followers_keep_distance(xy: np.ndarray, vel: np.ndarray, heading: np.ndarray,
-                            length: np.ndarray, width: np.ndarray, kind: np.ndarray,
-                            mask: np.ndarray, ego_size: tuple[float, float],
-                            horizon: float) -> None:
-    """Cap, in place, the predicted velocity (A, 2) of a vehicle with the ego ahead in its
-    path (in the agent's own frame: a queue at an angle to a skewed ego counts) so that
-    it stops ``FOLLOW_GAP`` m behind the ego's current rear within ``horizon`` s.
-
-    The rear vehicle keeps its distance (StVO §4(1); SUMO's car-following does): with
-    the constant-velocity prediction a follower closing in on a braking or queued ego
-    would otherwise be a collision the ego can only flee from (off the road, into the
-    queue ahead), which is what it did at 1 s steps on the game scenarios."""
-    ln, w = ego_size
-    c, sn = np.cos(heading), np.sin(heading)
-    fwd = -(xy[:, 0] * c + xy[:, 1] * sn)  # the ego ahead of the agent along its heading
-    lat = xy[:, 0] * sn - xy[:, 1] * c
-    behind = (mask & (kind == KIND_VEHICLE) & (fwd > 0.0) & (np.abs(heading) < 0.6)
-              & (np.abs(lat) < 0.5 * (w + width) + 0.2))
-    if not behind.any():
-        return
-    gap = fwd - 0.5 * (ln + length) - FOLLOW_GAP
-    cap = np.maximum(gap, 0.0) / max(horizon, 1e-6)
-    along = vel[:, 0] * c + vel[:, 1] * sn
-    fast = behind & (along > cap)
-    if fast.any():
-        vel[fast] *= (cap[fast] / along[fast])[:, None]
-
-
-def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[Agent]) -> bool:
-    """True if the ego's rectangle overlaps any agent's (separating-axis test)."""
-    if not agents:
-        return False
-
-    def corners(x, y, h, ln, w):
-        c, s = math.cos(h), math.sin(h)
-        dx = np.array([0.5, 0.5, -0.5, -0.5]) * ln
-        dy = np.array([0.5, -0.5, -0.5, 0.5]) * w
-        return np.stack([x + c * dx - s * dy, y + s * dx + c * dy], axis=1)
-
-    e = corners(ego.x, ego.y, ego.yaw, length, width)
-    for a in agents:
-        if a.dist > 0.5 * math.hypot(length, width) + 0.5 * math.hypot(a.length, a.width):
-            continue
-        b = corners(a.x, a.y, a.heading, a.length, a.width)
-        separated = False
-        for h in (ego.yaw, ego.yaw + math.pi / 2, a.heading, a.heading + math.pi / 2):
-            axis = np.array([math.cos(h), math.sin(h)])
-            pe, pb = e @ axis, b @ axis
-            if pe.max() < pb.min() or pb.max() < pe.min():
-                separated = True
-                break
-        if not separated:
-            return True
-    return False
