@@ -11,12 +11,12 @@ the simulations are identical until the takeover). ``--quick``: 1 ego, 20 s, 0.1
 
 The step length is set in a temporary copy of the configuration (inputs by absolute
 path), so the run's ``step_length`` is the one SUMO uses. Metrics, all from SUMO's
-outputs: distance (integrated speed), collisions involving the ego (``sumo_collision``
-rising edges), red-light crossings (``lexsumo.sumo.redlight.SignalWatch``: SUMO's signal
-state of the link when the ego passed its stop line), share of steps off the drivable
-area (``drivable_area > RANK_TOL``), longest planner stop (speed < 0.1 m/s) while SUMO's
-driver moved at the same time, and the rank distributions. Two worker processes; nothing
-is cached.
+outputs: distance (path length of the recorded positions), collisions involving the ego
+(``sumo_collision`` rising edges), red-light crossings
+(``lexsumo.sumo.redlight.SignalWatch``: SUMO's signal state of the link when the ego
+passed its stop line), share of steps off the drivable area (``drivable_area >
+RANK_TOL``), longest planner stop (speed < 0.1 m/s) while SUMO's driver moved at the
+same time, and the rank distributions. Two worker processes; nothing is cached.
 """
 
 from __future__ import annotations
@@ -129,6 +129,17 @@ def _one(cfg: Path, case: dict[str, Any], method: str | None, out: Path) -> dict
     return {"res": res, "steps": steps, "watch": watch, "wall_s": time.perf_counter() - t0}
 
 
+def path_length(df: Any) -> float:
+    """m driven: the length of the path of the recorded centre positions (the integrated
+    speed over-counts a stop within a long step, e.g. 52.5 against 43 m at 1 s steps for
+    two egos that stopped at the same place)."""
+    import numpy as np
+
+    if len(df) < 2:
+        return 0.0
+    return float(np.hypot(np.diff(df["x"]), np.diff(df["y"])).sum())
+
+
 def _longest(mask: Any, dt: float) -> float:
     """Longest run of True in a boolean sequence, in s."""
     best = cur = 0
@@ -147,7 +158,7 @@ def metrics(run: dict[str, Any], dt: float, other: Any | None = None) -> dict[st
     hits = int(sum(1 for i, c in enumerate(col) if c and (i == 0 or not col[i - 1])))
     stopped = (df["speed"] < STOP_V).to_numpy()
     row = {"ego_id": res.get("ego"), "end_reason": res.get("end_reason"),
-           "steps": len(df), "distance_m": float((df["speed"] * dt).sum()),
+           "steps": len(df), "distance_m": path_length(df),
            "collisions": hits, "tls_passed": len(watch.crossings),
            "red_crossings": len(watch.red_crossings),
            "red_detail": [f"{c.tls}:{c.link}@{c.t:g}" for c in watch.red_crossings],

@@ -349,13 +349,18 @@ def crop_polyline(shape: np.ndarray, s: np.ndarray, s0: float, s1: float) -> np.
     return np.stack([np.interp(ss, s, shape[:, 0]), np.interp(ss, s, shape[:, 1])], axis=1)
 
 
-def run_out(shape: np.ndarray, s: np.ndarray, length: float) -> tuple[np.ndarray, np.ndarray]:
+def run_out(shape: np.ndarray, s: np.ndarray, length: float, before: float = 0.0
+            ) -> tuple[np.ndarray, np.ndarray]:
     """Polyline ``shape (K, 2)`` (arc lengths ``s``) extended ``length`` m straight on past
-    its end: ``(shape (K+1, 2), s (K+1,))``."""
+    its end and ``before`` m straight back before its start: ``(shape, s)``, ``s[0] = 0``."""
     seg = shape[-1] - shape[-2]
-    n = max(float(np.hypot(*seg)), 1e-9)
-    end = shape[-1] + length * seg / n
-    return np.vstack([shape, end]), np.append(s, s[-1] + length)
+    end = shape[-1] + length * seg / max(float(np.hypot(*seg)), 1e-9)
+    shape, s = np.vstack([shape, end]), np.append(s, s[-1] + length)
+    if before > 0.0:
+        seg = shape[1] - shape[0]
+        start = shape[0] - before * seg / max(float(np.hypot(*seg)), 1e-9)
+        shape, s = np.vstack([start, shape]), np.concatenate([[0.0], s + before])
+    return shape, s
 
 
 def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:

@@ -63,9 +63,9 @@ MASS_BY_VCLASS = {
 }
 DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
-JOINT_RUN = 2.0  # m a lane runs on straight past its joint with the next Scene lane: the
-# outer corner of a car crossing a kinked joint lies in neither lane (A10KW's left exit:
-# no motion from standstill stayed on the drivable area, the ego stood for good)
+JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and previous
+# Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
+# exits: no motion from standstill stayed on the drivable area, the ego stood for good)
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
@@ -114,6 +114,11 @@ class Perceived:
     route_s: float  # m, ego's arc length along the route centreline
     route_lat: float  # m, ego's lateral offset from it (+ left)
     lane_ids: list[str] = field(default_factory=list)
+
+
+def _meets(p: np.ndarray, others: list[np.ndarray], tol: float = 0.1) -> bool:
+    """Whether point ``p (2,)`` is within ``tol`` m of one of ``others``."""
+    return any(abs(p[0] - q[0]) < tol and abs(p[1] - q[1]) < tol for q in others)
 
 
 class Perception:
@@ -217,13 +222,16 @@ class Perception:
         best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # current edge: continues?
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         starts = [self.net.lanes[idx[k]].shape[0] for k in order]
+        ends = [self.net.lanes[idx[k]].shape[-1] for k in order]
         for row, k in enumerate(order):
             lane = self.net.lanes[idx[k]]
             shape, arc = lane.shape, lane.s
+            # joints with the next / previous Scene lane run on straight JOINT_RUN m
+            fwd_run = JOINT_RUN if _meets(shape[-1], starts) else 0.0
             if lane.edge == self.route.edges[-1]:  # the route ends here: a straight run-out
-                shape, arc = run_out(shape, arc, fwd + LANE_BACK)
-            elif any(float(np.hypot(*(shape[-1] - p))) < 0.1 for p in starts):
-                shape, arc = run_out(shape, arc, JOINT_RUN)  # a joint with the next lane
+                fwd_run = fwd + LANE_BACK
+            shape, arc = run_out(shape, arc, fwd_run,
+                                 JOINT_RUN if _meets(shape[0], ends) else 0.0)
             s_c, _ = project(shape, arc, xy)
             poly = crop_polyline(shape, arc, s_c - back, s_c + fwd)
             c["xy"][row] = resample_polyline(poly, LANE_POINTS)

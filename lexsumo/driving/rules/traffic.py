@@ -209,7 +209,10 @@ TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     {"name": "drivable_area"},
     {"name": "traffic_light"},
     {"name": "right_of_way"},
-    {"name": "safe_distance"},
+    # corridor 0.6 m: (w_e + w_a)/2 + 0.6 = 2.4 m, so a half-lane swerve does not leave a
+    # leader behind (with 0.3 m it did, and the ego stopped between two lanes), while a car
+    # in the next lane (3.2 m) stays out with the ego 0.5 m off its centre
+    {"name": "safe_distance", "corridor": 0.6},
     {"name": "speed_limit"},
     {"name": "curve_speed"},
     {"name": "route_lane", "tolerance": 0.5},
