@@ -2,7 +2,7 @@
 on real junctions.
 
 Networks: the eclipse-sumo wheel's game scenarios (``sumo/tools/game``: fkk_in, cross,
-square, corridor, A10KW, bs3d, fokr_bs_demo; read in place) and the shipped
+square, corridor, A10KW, bs3d, fokr_bs_demo, grid6; read in place) and the shipped
 ``networks/roundabout`` and ``networks/junction``. Per network, 3 egos (``--ego auto``:
 the first passenger car departing after ``begin``, ``begin + 20`` s, ``begin + 40`` s),
 60 s after takeover, at 0.1 s and 0.5 s SUMO steps; each run once with the planner
@@ -38,7 +38,7 @@ SEED = 1
 
 # name -> takeover window start (s): traffic established, before the demand ends
 GAMES = {"fkk_in": 20.0, "cross": 20.0, "square": 20.0, "corridor": 30.0, "A10KW": 120.0,
-         "bs3d": 20.0, "fokr_bs_demo": 54060.0}
+         "bs3d": 20.0, "fokr_bs_demo": 54060.0, "grid6": 20.0}
 OWN = {"roundabout": 60.0, "junction": 60.0}
 TARGETS = {"distance_ratio": 0.9, "offroad_share": 0.02, "max_stop_s": 10.0}
 
@@ -56,7 +56,8 @@ def source_config(network: str) -> Path | None:
 
 
 def make_config(network: str, step: float, end: float, dest: Path) -> Path:
-    """A .sumocfg for ``network`` at ``step`` s running until at least ``end`` s."""
+    """A .sumocfg for ``network`` at ``step`` s (0: the configuration's own step length;
+    0.1 s for a shipped network) running until at least ``end`` s."""
     dest.parent.mkdir(parents=True, exist_ok=True)
     src = source_config(network)
     if src is None:
@@ -66,7 +67,7 @@ def make_config(network: str, step: float, end: float, dest: Path) -> Path:
             f'        <net-file value="{d / f"{network}.net.xml"}"/>\n'
             f'        <route-files value="{d / f"{network}.traffic.rou.xml"}"/>\n'
             "    </input>\n    <time>\n        <begin value=\"0\"/>\n"
-            f'        <end value="{end:g}"/>\n        <step-length value="{step:g}"/>\n'
+            f'        <end value="{end:g}"/>\n        <step-length value="{step or 0.1:g}"/>\n'
             "    </time>\n</configuration>\n")
         return dest
     from lexsumo.sumo.config import read_sumocfg
@@ -82,9 +83,11 @@ def make_config(network: str, step: float, end: float, dest: Path) -> Path:
     time_sec = root.find("time")
     if time_sec is None:
         time_sec = ET.SubElement(root, "time")
-    for key, val in (("step-length", f"{step:g}"),
+    for key, val in (("step-length", f"{step:g}" if step else None),
                      ("end", f"{max(end, old_end or 0.0):g}")):
         el = time_sec.find(key)
+        if val is None:  # the configuration's own step length
+            continue
         if el is None:
             el = ET.SubElement(time_sec, key)
         el.set("value", val)
@@ -182,10 +185,10 @@ def run_pair(case: dict[str, Any], tmp: str | Path) -> dict[str, Any]:
     cfg = make_config(case["network"], case["step"], end, tmp / tag / "cfg" / "run.sumocfg")
     plan = _one(cfg, case, None, tmp / tag / "planner")
     sumo = _one(cfg, case, "sumo", tmp / tag / "sumo")
-    dt = float(case["step"])
+    dt = float(plan["res"].get("step_length") or case["step"])  # 0: the config's own
     p = metrics(plan, dt, sumo["steps"])
     s = metrics(sumo, dt)
-    return {**case, "same_ego": p["ego_id"] == s["ego_id"],
+    return {**case, "step_length": dt, "same_ego": p["ego_id"] == s["ego_id"],
             "distance_ratio": p["distance_m"] / s["distance_m"] if s["distance_m"] > 0 else None,
             "planner": p, "sumo": s}
 
@@ -193,7 +196,8 @@ def run_pair(case: dict[str, Any], tmp: str | Path) -> dict[str, Any]:
 def _line(r: dict[str, Any]) -> str:
     p, s = r["planner"], r["sumo"]
     ratio = "  n/a" if r["distance_ratio"] is None else f"{r['distance_ratio']:5.2f}"
-    return (f"{r['network']:13s} dt={r['step']:<4g} ego {r['ego']} {p['ego_id']!s:>12.12s} "
+    dt = r.get("step_length", r["step"])
+    return (f"{r['network']:13s} dt={dt:<4g} ego {r['ego']} {p['ego_id']!s:>12.12s} "
             f"dist {p['distance_m']:6.1f}/{s['distance_m']:6.1f} m ({ratio})  coll "
             f"{p['collisions']}/{s['collisions']}  red {p['red_crossings']}/"
             f"{s['red_crossings']} (of {p['tls_passed']}/{s['tls_passed']})  off "
@@ -239,7 +243,7 @@ def _table(summary: list[dict[str, Any]]) -> str:
         p, s = a["planner"], a["sumo"]
         ratio = " n/a" if a["distance_ratio"] is None else f"{a['distance_ratio']:.2f}"
         lines.append(
-            f"{a['network']:13s} {a['step']:<4g}  {ratio:>5s}  {p['collisions']:>3d}/"
+            f"{a['network']:13s} {a['step'] or 'own':<4}  {ratio:>5s}  {p['collisions']:>3d}/"
             f"{s['collisions']:<3d}  {p['red_crossings']:>3d}/{s['red_crossings']:<3d} "
             f"{p['offroad_share']:5.1%}/{s['offroad_share']:<5.1%}  "
             f"{a['stop_while_sumo_moved_s']:5.1f} s  {p['rank_share']} | {s['rank_share']}")
@@ -269,9 +273,11 @@ def main(args: argparse.Namespace) -> int:
     steps = getattr(args, "steps", None)
     nets = getattr(args, "networks", None)
     try:
-        step_t = tuple(float(x) for x in steps.split(",")) if steps else None
+        step_t = tuple(0.0 if x == "own" else float(x) for x in steps.split(",")) \
+            if steps else None
     except ValueError:
-        raise SystemExit(f"bench cities: --steps {steps!r}: expected numbers like 0.1,1") from None
+        raise SystemExit(f"bench cities: --steps {steps!r}: expected numbers like 0.1,1 "
+                         "or 'own'") from None
     todo = cases(quick, step_t, tuple(nets.split(",")) if nets else None,
                  getattr(args, "egos", None), getattr(args, "duration", None))
     print(f"bench cities: {len(todo)} run pairs (planner + sumo), 2 workers", flush=True)

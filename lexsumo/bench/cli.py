@@ -17,7 +17,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="batch: 1 vs 2 Ray nodes on loopback instead of local workers")
     p.add_argument("--scenes", type=int, metavar="N", help="quality: number of generated scenes")
     p.add_argument("--steps", metavar="S[,S..]",
-                   help="cities: SUMO step lengths in s (default 0.1,0.5; --quick 0.1)")
+                   help="cities: SUMO step lengths in s, 'own' for the configuration's "
+                        "(default 0.1,0.5; --quick 0.1)")
     p.add_argument("--networks", metavar="NET[,NET..]", help="cities: only these networks")
     p.add_argument("--egos", type=int, metavar="N", help="cities: egos per network (default 3)")
     p.add_argument("--duration", type=float, metavar="S",
