@@ -85,18 +85,25 @@ def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
 
 
 def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.3,
-                  ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
+                  ego_length: float = 4.5, ego_width: float = 1.8, decel: float = 4.5
+                  ) -> RuleFn:
     """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor that
     drives the ego's way (heading within 90° of the ego's).
 
     ``Σ_k Σ_a [ahead, |lat| < (w_e + w_a)/2 + corridor, same way] ·
-    max(0, d_min + τ v_k - gap)^2``
+    max(0, d_min + τ v_k + max(0, v_k² - v_a²) / (2 decel) - gap)^2`` with ``v_a`` the
+    leader's speed along the ego's heading: the extra braking distance to a slower
+    leader (Krauss's safe gap; ``decel`` 0: none) makes a queue or a jam bind while a
+    comfortable stop is still possible (with the headway alone, at 19 m/s the 1.5 s
+    horizon saw a standing queue when a stop needed more than 6 m/s²).
     (m²), ``gap`` = longitudinal distance in the ego's heading frame minus both half
     lengths. Constant-velocity agents as in ``avoid_collision``.
     """
     _positive("headway", headway, True)
     _positive("d_min", d_min, True)
     _positive("corridor", corridor, True)
+    _positive("decel", decel, True)
+    inv = 0.0 if decel == 0 else 0.5 / decel
 
     def fixed(times: Any, scene: Any) -> dict[str, Any]:
         """Agents' centres ``(K, A, 2)``, lateral reach ``(A,)``, vehicles ``(A,)``."""
@@ -117,7 +124,10 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         # a car waiting on the opposite entry of the roundabout and stood for 30 s)
         same_way = jnp.cos(scene.agent_heading[None] - states[:, 2:3]) > 0.0
         sel = inside & same_way & fx["veh"][None]
-        g = jnp.maximum(0.0, d_min + headway * states[:, 3:4] - gap)
+        v = states[:, 3:4]
+        v_a = jnp.maximum(0.0, c * scene.agent_vel[None, :, 0] + s * scene.agent_vel[None, :, 1])
+        brake = inv * jnp.maximum(0.0, v * v - v_a * v_a)
+        g = jnp.maximum(0.0, d_min + headway * v + brake - gap)
         return jnp.sum(jnp.where(sel, g * g, 0.0))
 
     return split_rule(core, fixed)
