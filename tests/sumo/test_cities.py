@@ -1,11 +1,12 @@
 """The ``lexsumo bench cities`` harness on a representative subset, asserting the targets.
 
-The shipped signalised junction (a right turn on the permissive green, 30 s) and the
-wheel's ``cross`` game (20 s): 1 auto ego, 0.1 s steps, the planner against SUMO's own
-driver on the same ego and window. Targets (issue "Drive real junctions by the rules"):
-distance >= 0.9x SUMO's driver, no ego collision (SUMO's detection), no red-light
-crossing (SUMO's signal state), <= 2 % of the steps off the drivable area, no stop
-> 10 s while SUMO's driver moved, and SUMO's own driver never at the collision rank 0.
+The shipped signalised junction (a right turn on the permissive green, 30 s), the
+wheel's ``square`` game (20 s) and the shipped roundabout (30 s): 1 auto ego, 0.1 s
+steps, the planner against SUMO's own driver on the same ego and window. Targets (issue
+"Drive real junctions by the rules"): distance >= 0.9x SUMO's driver, no ego collision
+(SUMO's detection), no red-light crossing (SUMO's signal state), <= 2 % of the steps off
+the drivable area, no stop > 10 s while SUMO's driver moved, and SUMO's own driver never
+at the collision rank 0.
 All missed targets are reported together.
 """
 
@@ -16,11 +17,12 @@ import pytest
 from lexsumo.bench import cities
 from lexsumo.sumo.redlight import Crossing, SignalWatch
 
-# network, begin, duration s. Not here, because they miss the distance target (measured
-# 2026-12-16, `lexsumo bench cities --quick`, see docs/RULES.md): cross 0.70x (SUMO's
-# driver takes the lane split at 15 m/s, the planner at 7 m/s), roundabout 0.60x,
-# fokr_bs_demo 0.30x (an 11 s stop in a lane the route does not continue from).
-CASES = [("junction", 100.0, 30.0), ("square", 20.0, 20.0)]
+# network, begin, duration s. Not here, because they miss a target (measured 2026-12-16,
+# `lexsumo bench cities --steps 0.1,0.5 --egos 1 --duration 30`, docs/SUMO.md): cross
+# 0.86x (SUMO's driver takes the lane split at 15 m/s), A10KW at 0.1 s (40 % off the
+# drivable area on the on-ramp), fokr_bs_demo at 0.1 s (0.21x: stuck 32 deg off a narrow
+# junction lane). The roundabout (0.60x before this round's rule fixes) passes.
+CASES = [("junction", 100.0, 30.0), ("square", 20.0, 20.0), ("roundabout", 60.0, 30.0)]
 
 
 class _Veh:
