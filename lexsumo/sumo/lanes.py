@@ -25,7 +25,8 @@ from typing import Any
 import numpy as np
 
 from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
-from lexsumo.sumo.network import NetworkGeometry, project
+from lexsumo.sumo.network import NetworkGeometry
+from lexsumo.sumo.polyline import project
 
 CHANGE_RESERVE = 80.0  # m before its end from which the ego leaves a non-continuing lane
 ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it

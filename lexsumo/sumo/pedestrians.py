@@ -20,7 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from lexsumo.sumo.network import NetworkGeometry, point_at
+from lexsumo.sumo.network import NetworkGeometry
+from lexsumo.sumo.polyline import point_at
 
 WAIT_FOREVER = 1e7  # s, the waiting stage that keeps a scripted person alive
 

@@ -47,7 +47,8 @@ from lexsumo.sumo.footprints import (
     footprints_overlap,
     lane_velocity,
 )
-from lexsumo.sumo.network import NetworkGeometry, crop_polyline, project, run_out
+from lexsumo.sumo.network import NetworkGeometry
+from lexsumo.sumo.polyline import crop_polyline, project, run_out
 from lexsumo.sumo.route import RoutePath
 
 __all__ = ["Agent", "FOLLOW_GAP", "Perceived", "Perception", "followers_keep_distance",

@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from lexsumo.sumo.network import A_LAT_MAX, NetworkGeometry, point_at, project
+from lexsumo.sumo.network import A_LAT_MAX, NetworkGeometry
+from lexsumo.sumo.polyline import point_at, project
 
 B_COMFORT = 2.5  # m/s², comfortable deceleration towards a lower limit ahead
 LOOKAHEAD = 80.0  # m of route ahead considered

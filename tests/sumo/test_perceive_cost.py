@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from lexsumo.driving.scene import KIND_VEHICLE
-from lexsumo.sumo.network import LaneGeom, _point_seg_dist, project
+from lexsumo.sumo.network import LaneGeom
 from lexsumo.sumo.perceive import Perception
+from lexsumo.sumo.polyline import _point_seg_dist, project
 
 
 def _project_ref(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:
