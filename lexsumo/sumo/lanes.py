@@ -52,9 +52,11 @@ def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
     to) is ``LANE_USABLE`` while more than ``CHANGE_RESERVE`` m of it remain, then
     ``LANE_LEAVE`` (drivable, and the ``route_lane`` rule asks for the change back: no
     flag flip under the ego, no stop at its end); another such lane is ``LANE_USABLE``
-    while ``ENTER_RESERVE`` m remain for a change into it, else 0: entering it shortly
-    before the junction (a turn lane beside a queue, the straight lane where a turn lane
-    branches off) would leave the ego there to merge back late."""
+    while ``ENTER_RESERVE`` m remain, then ``LANE_LEAVE`` too: still drivable (the ego
+    may have to cross it to reach the route lane: on A10KW's jammed motorway it was
+    marked undrivable and the ego drove to the end of its own lane and off the road),
+    but entering it violates ``route_lane``, so only a higher rule (a swerve) does, and
+    :func:`lane_end_rows` stops the ego before its end."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
@@ -75,7 +77,7 @@ def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
         elif b[0] == cur:
             out[b[0]] = LANE_USABLE if left > CHANGE_RESERVE else LANE_LEAVE
         else:
-            out[b[0]] = LANE_USABLE if left > ENTER_RESERVE else 0.0
+            out[b[0]] = LANE_USABLE if left > ENTER_RESERVE else LANE_LEAVE
     return out
 
 
@@ -99,11 +101,30 @@ def _approach_rows(net: NetworkGeometry, links: list, state: str, approach: str,
         lane = net.lanes[k]
         s = _link_state(links, state, lane.id, nxt)
         active = s in RED or (s == "y" and dist > v * v / (2 * COMFORT_DECEL))
-        a, b = lane.shape[-2], lane.shape[-1]
-        h = math.atan2(b[1] - a[1], b[0] - a[0])
-        back = min(STOP_BACK, 0.5 * float(np.hypot(*(b - a))))
-        out.append({"xy": b - back * np.array([math.cos(h), math.sin(h)]), "heading": h,
-                    "half_width": 0.5 * lane.width, "active": float(active)})
+        out.append(_line_row(lane, active))
+    return out
+
+
+def _line_row(lane: Any, active: bool) -> dict:
+    """The stop line of ``lane`` (``STOP_BACK`` m before its end), world frame."""
+    a, b = lane.shape[-2], lane.shape[-1]
+    h = math.atan2(b[1] - a[1], b[0] - a[0])
+    back = min(STOP_BACK, 0.5 * float(np.hypot(*(b - a))))
+    return {"xy": b - back * np.array([math.cos(h), math.sin(h)]), "heading": h,
+            "half_width": 0.5 * lane.width, "active": float(active)}
+
+
+def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any) -> list[dict]:
+    """Always-active stop lines at the end of each Scene lane to leave (``levels`` the
+    Scene's ``lane_ok``, ``LANE_LEAVE``): an ego that found no gap to change lanes stops
+    before its lane ends, as SUMO's driver waits there, instead of meeting the end (or
+    the queue before it) at speed and swerving off the road (A10KW's ramp at 0.1 s)."""
+    out = []
+    for lid, level in zip(lane_ids, levels, strict=False):
+        k = net.lane_index.get(lid)
+        if k is None or abs(float(level) - LANE_LEAVE) > 1e-9 or net.lanes[k].internal:
+            continue
+        out.append(_line_row(net.lanes[k], True))
     return out
 
 

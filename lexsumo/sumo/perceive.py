@@ -375,6 +375,7 @@ class Perception:
         stops = lanegraph.stop_line_rows(self.sumo, self.net, self.ego_id, self.route.edges,
                                          ego.v, self.radius, self._tls_cache, front,
                                          self._tls_memory)
+        stops += lanegraph.lane_end_rows(self.net, self._lane_cache["ids"], self._lane_cache["ok"])
         vehicles = {a.id: (a.lane, a.x, a.y, math.hypot(a.vx, a.vy), a.length)
                     for a in agents if a.kind == KIND_VEHICLE}
         zones = lanegraph.yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,

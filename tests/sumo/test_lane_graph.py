@@ -43,7 +43,7 @@ def test_a_non_continuing_lane_is_usable_from_it_left_before_its_end_not_entered
     on_it = lanes.best_lane_ok(_Sumo(best, pos, "e_1"), "ego")
     assert on_it == {"e_0": LANE_ROUTE, "e_1": LANE_USABLE}  # its own lane: usable
     beside = lanes.best_lane_ok(_Sumo(best, pos, "e_0"), "ego")
-    assert beside == {"e_0": LANE_ROUTE, "e_1": 0.0}  # no lane change into it this late
+    assert beside == {"e_0": LANE_ROUTE, "e_1": LANE_LEAVE}  # drivable, to leave at once
     far = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 400.0, 0.0, -1, False, ())]
     assert lanes.best_lane_ok(_Sumo(far, pos, "e_0"), "ego")["e_1"] == LANE_USABLE
     end = lanes.best_lane_ok(_Sumo(best, 145.0, "e_1"), "ego")  # 5 m left, still on it:
