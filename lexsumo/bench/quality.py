@@ -20,7 +20,8 @@ Per variant (``VARIANTS``; the planner's default config otherwise): ``min_rank_s
 RANK_TOL), ``eq_better_share`` (lexicographically equal or better than the reference,
 equal meaning every level within 0.1 %: ``cmp_ref``, relative 1e-3, floor 1e-5),
 ``better_share``, ``median_cpu_ms`` per plan (process CPU time; compile excluded).
-``*+starts`` take ``lexsumo.driving.starts.build_starts`` (opt-in, not the default yet).
+``*+starts`` call the solver on ``lexsumo.driving.starts.build_starts`` directly; since
+2026-12-16 the planner's default starts are the same set (each scene planned afresh).
 """
 
 from __future__ import annotations
@@ -169,6 +170,7 @@ def run_variant(name: str, suite: list, base: PlannerConfig) -> dict[str, np.nda
 
     def one(scene: Any) -> np.ndarray:
         if not own:
+            pl.reset()  # single plans: no previous plan from another scene
             plan = pl.plan(scene)
             return np.array([plan.violations[n] for n in pl.rule_names])
         local = pl._local(scene)

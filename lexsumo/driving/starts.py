@@ -1,4 +1,4 @@
-"""Start decisions that cover the choices that matter (opt-in; not the planner's default yet).
+"""Start decisions that cover the choices that matter (the planner's default starts).
 
 ``build_starts(scene, cfg, prev_u) -> (m, 2T)``, m <= ``cfg.starts``, in this order:
 
@@ -11,9 +11,8 @@
   4. the remaining ``cfg.starts - m`` starts are drawn uniformly in the input box by the
      core's solver (from ``cfg.seed``), as with the default starts.
 
-Duplicates (e.g. the same lane twice) are dropped. The planner's own default remains
-"brake, then follow the nearest route lane, then random" (``Planner.plan``): switching
-changes closed-loop behaviour, so ``lexsumo bench quality`` reports what this set gives.
+Duplicates (e.g. the same lane twice) are dropped. ``Planner.plan`` uses this set
+(docs/SOLVERS.md, "Starts for the driving planner").
 """
 
 from __future__ import annotations
