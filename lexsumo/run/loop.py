@@ -105,7 +105,7 @@ def _sumo_args(spec: RunSpec, out: Path, gui: bool, fcd: str
     from lexsumo.sumo.session import headless_config
 
     args = checked_user_args(list(spec.sumo_args), out)
-    extra, files = output_args(args, out, fcd, spec.ego_id)
+    extra, files = output_args(args, out, fcd, spec.ego_id, spec.begin)
     if spec.sumocfg is not None:
         out.mkdir(parents=True, exist_ok=True)
         cfg = spec.sumocfg if gui else headless_config(spec.sumocfg, out / "sumo.sumocfg")

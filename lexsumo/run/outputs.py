@@ -30,12 +30,15 @@ SSM = "ssm.xml"
 SSM_ARGS = ("--device.ssm.measures", "TTC DRAC PET", "--device.ssm.range", "50")
 
 
-def output_args(user: list[str], out: Path, fcd: str, ego: str = ""
+def output_args(user: list[str], out: Path, fcd: str, ego: str = "", begin: float = 0.0
                 ) -> tuple[list[str], dict[str, Path]]:
     """lexsumo's output options (those the user did not give) and the files to read.
 
     With the ego's id known at start (``ego``), SUMO's SSM device is attached to it
-    (``ssm.xml``: its conflicts with TTC, DRAC and PET), unless the user configures SSM."""
+    (``ssm.xml``: its conflicts with TTC, DRAC and PET), unless the user configures SSM.
+    ``--fcd ego`` records from the takeover window's ``begin`` s on
+    (``--device.fcd.begin``): a configuration's warm-up wrote every vehicle and person
+    before it (545 MB for two minutes of the wheel's grid6 at demand x6)."""
     if fcd not in FCD_MODES:
         raise ValueError(f"--fcd: expected one of {', '.join(FCD_MODES)}, got {fcd!r}")
     args: list[str] = []
@@ -44,6 +47,8 @@ def output_args(user: list[str], out: Path, fcd: str, ego: str = ""
     if user_fcd is None and fcd != "none":
         files["fcd_raw"] = out / (FCD_ALL if fcd == "ego" else "fcd.xml")
         args += ["--fcd-output", str(files["fcd_raw"])]
+        if fcd == "ego" and begin > 0 and option_value(user, "--device.fcd.begin") is None:
+            args += ["--device.fcd.begin", f"{begin:g}"]
     trip = option_value(user, "--tripinfo-output")
     files["tripinfo"] = Path(trip) if trip else out / TRIPINFO
     if trip is None:
