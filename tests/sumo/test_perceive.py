@@ -79,12 +79,22 @@ def test_red_light_binds_every_approach_lane_and_lane_ok(red_approach):
         d = 20.0 * np.array([np.cos(h), np.sin(h)])
         st = jnp.asarray([[*(c + d * k / 15), h, 20.0] for k in range(1, 16)])
         assert float(rule(st, t, scene)) > 0.0
-    # lane_ok: a lane of the current edge is drivable only if SUMO says the route
-    # continues from it, or it can still be driven for the lane-change reserve
+    # lane_ok levels of the current edge's lanes from SUMO's best lanes: a route lane if
+    # the route continues from it without a change, else usable while the reserve (the
+    # ego's own lane 80 m, others 200 m) remains, then to leave; all drivable
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
+    from lexsumo.sumo.lanes import CHANGE_RESERVE, ENTER_RESERVE
+
     best = {b[0]: b for b in libsumo.vehicle.getBestLanes(v)}
-    pos = libsumo.vehicle.getLanePosition(v)
+    pos, cur = libsumo.vehicle.getLanePosition(v), libsumo.vehicle.getLaneID(v)
     ids = per._lane_cache["ids"]
+    checked = 0
     for row, lid in enumerate(ids):
-        if lid in best:
-            expect = bool(best[lid][4]) or best[lid][1] - pos > 80.0
-            assert bool(scene.lane_ok[row] > 0.5) == expect, lid
+        if lid not in best:
+            continue
+        b, reserve = best[lid], CHANGE_RESERVE if lid == cur else ENTER_RESERVE
+        expect = LANE_ROUTE if b[4] and b[3] == 0 else (
+            LANE_USABLE if b[1] - pos > reserve else LANE_LEAVE)
+        assert scene.lane_ok[row] == pytest.approx(expect), lid
+        checked += 1
+    assert checked == n_lanes

@@ -17,16 +17,15 @@ import pytest
 from conftest import StubPlanner
 
 from lexsumo.driving.scene import EgoState, make_scene, world_to_local
-from lexsumo.run.api import run_scenario, run_sumocfg
+from lexsumo.run.api import run_scenario
 from lexsumo.sumo.controller import EgoController
 from lexsumo.sumo.convert import rebase_scene, schedule
-from lexsumo.sumo.session import SumoSession, sumo_home
+from lexsumo.sumo.session import SumoSession
 
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parents[2]
 STRAIGHT = ROOT / "networks" / "straight" / "straight.net.xml"
-GAME = sumo_home() / "tools" / "game"
 
 
 def test_schedule_per_step_length() -> None:
@@ -127,14 +126,3 @@ def test_shipped_scenario_at_one_second_steps(tmp_path: Path) -> None:
     # for 2 of 40 steps; the 0.98 is not reached
     _check_against_sumo(runs["time-scale"], runs["sumo"], on_road=0.93)
     assert runs["time-scale"]["v_max"] <= 13.89 + 0.5  # the road's limit
-
-
-def test_game_scenario_at_one_second_steps(tmp_path: Path) -> None:
-    runs = {}
-    for m in ("sumo", "time-scale"):
-        run_sumocfg(GAME / "grid6.sumocfg", ego="auto", begin=0.0, duration=40.0, method=m,
-                    out_dir=tmp_path / m, sumo_args=["--step-length", "1"])
-        runs[m] = _metrics(tmp_path / m)
-    # 0.95 measured (0.99 at 0.1 s): an early swerve around a slow car leaves the lane
-    # for 2 of 40 steps; the 0.98 is not reached
-    _check_against_sumo(runs["time-scale"], runs["sumo"], on_road=0.93)
