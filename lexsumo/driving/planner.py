@@ -53,7 +53,7 @@ from lexsumo.driving.planner_config import PlannerConfig  # its home; imported f
 from lexsumo.driving.rules.geometry import lane_frame, split_rule, window_polylines
 from lexsumo.driving.scene import Scene
 from lexsumo.driving.scene_checks import check_scene
-from lexsumo.driving.starts import build_starts, follow_lane
+from lexsumo.driving.starts import build_starts
 
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
@@ -101,29 +101,6 @@ def window_lanes(scene: Scene, radius: float, points: int) -> Scene:
     a = np.take_along_axis(xy[:, :-1], k[..., None], axis=1)
     d = np.take_along_axis(seg, k[..., None], axis=1)
     return scene._replace(lane_xy=a + frac[..., None] * d)
-
-
-def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
-                      lookahead_s: float = 1.0, lookahead_min: float = 6.0) -> np.ndarray:
-    """A deterministic start ``u (2T,)``: follow the route lane nearest the ego.
-
-    Pure pursuit on the centre line of the nearest lane matching the route (any lane if
-    none does): per step, the look-ahead point ``max(lookahead_min, v·lookahead_s)`` m
-    along the lane from the ego's projection sets the path curvature
-    ``κ = 2 sin α / d`` (α its bearing, d its distance), the CoM-curvature of the
-    bicycle ``sin β / l_r`` gives δ; the acceleration brings the speed to the lane's
-    limit (capped by v_max) over the horizon. Brake straight if there is no lane.
-    """
-    mask = np.asarray(scene.lane_mask, bool)
-    ok = mask & (np.asarray(scene.lane_ok) > 0.5)
-    sel = ok if ok.any() else mask
-    brake = np.tile([p.a_min, 0.0], steps)
-    if not sel.any():
-        return brake
-    xy_all = np.asarray(scene.lane_xy, np.float64)
-    dist0 = np.where(sel, np.min(np.linalg.norm(xy_all, axis=-1), axis=1), np.inf)
-    lane = int(np.argmin(dist0))
-    return follow_lane(scene, lane, dt, steps, p, lookahead_s, lookahead_min)
 
 
 def _import_rule_modules(mods: tuple[str, ...]) -> None:

@@ -24,7 +24,8 @@ import numpy as np
 from lexsumo.driving.dynamics import VehicleParams, step_np
 from lexsumo.driving.scene import Scene
 
-__all__ = ["LANE_REACH", "build_starts", "drivable_lanes", "follow_lane", "shift_plan"]
+__all__ = ["LANE_REACH", "build_starts", "drivable_lanes", "follow_lane", "lane_follow_start",
+           "shift_plan"]
 
 LANE_REACH = 8.0  # m: route lanes whose centre line is at most this far from the ego
 
@@ -77,6 +78,29 @@ def follow_lane(scene: Scene, lane: int, dt: float, steps: int, p: VehicleParams
         u.extend([a, delta])
         s = step_np(s, a, delta, dt, p, libm=False)
     return np.asarray(u, np.float64)
+
+
+def lane_follow_start(scene: Scene, dt: float, steps: int, p: VehicleParams,
+                      lookahead_s: float = 1.0, lookahead_min: float = 6.0) -> np.ndarray:
+    """A deterministic start ``u (2T,)``: follow the route lane nearest the ego.
+
+    Pure pursuit on the centre line of the nearest lane matching the route (any lane if
+    none does): per step, the look-ahead point ``max(lookahead_min, v·lookahead_s)`` m
+    along the lane from the ego's projection sets the path curvature
+    ``κ = 2 sin α / d`` (α its bearing, d its distance), the CoM-curvature of the
+    bicycle ``sin β / l_r`` gives δ; the acceleration brings the speed to the lane's
+    limit (capped by v_max) over the horizon. Brake straight if there is no lane.
+    """
+    mask = np.asarray(scene.lane_mask, bool)
+    ok = mask & (np.asarray(scene.lane_ok) > 0.5)
+    sel = ok if ok.any() else mask
+    brake = np.tile([p.a_min, 0.0], steps)
+    if not sel.any():
+        return brake
+    xy_all = np.asarray(scene.lane_xy, np.float64)
+    dist0 = np.where(sel, np.min(np.linalg.norm(xy_all, axis=-1), axis=1), np.inf)
+    lane = int(np.argmin(dist0))
+    return follow_lane(scene, lane, dt, steps, p, lookahead_s, lookahead_min)
 
 
 def shift_plan(prev_u: Any, steps: int) -> np.ndarray:

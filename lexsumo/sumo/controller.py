@@ -59,11 +59,12 @@ from lexsumo.driving.scene import EgoState, Scene, world_to_local
 from lexsumo.schema import SUMO_METHOD, StepRecord, StepTiming
 from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
+from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.gui import GuiView
 from lexsumo.sumo.network import NetworkGeometry, load_network
 from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
-from lexsumo.sumo.perceive import Perception, footprints_overlap
+from lexsumo.sumo.perceive import Perception
 from lexsumo.sumo.route import RoutePath
 from lexsumo.sumo.signals import stop_lines
 

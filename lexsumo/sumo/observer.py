@@ -19,7 +19,8 @@ from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.scene import EgoState, world_to_local
 from lexsumo.driving.surrogate import ttc
 from lexsumo.schema import StepRecord, StepTiming
-from lexsumo.sumo.perceive import Perceived, footprints_overlap
+from lexsumo.sumo.footprints import footprints_overlap
+from lexsumo.sumo.perceive import Perceived
 
 
 @dataclass(frozen=True)

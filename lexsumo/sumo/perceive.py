@@ -41,18 +41,12 @@ from lexsumo.driving.scene import (
 )
 from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
-from lexsumo.sumo.footprints import (
-    FOLLOW_GAP,
-    followers_keep_distance,
-    footprints_overlap,
-    lane_velocity,
-)
+from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import crop_polyline, project, run_out
 from lexsumo.sumo.route import RoutePath
 
-__all__ = ["Agent", "FOLLOW_GAP", "Perceived", "Perception", "followers_keep_distance",
-           "footprints_overlap", "person_vars", "vehicle_vars"]
+__all__ = ["Agent", "Perceived", "Perception", "person_vars", "vehicle_vars"]
 
 PERSON_MASS = 75.0  # kg
 PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person
@@ -343,8 +337,6 @@ class Perception:
             a_len[:k], a_wid[:k], a_mass[:k] = m[:, 5], m[:, 6], m[:, 7]
             a_kind[:k] = m[:, 8].astype(np.int64)
             a_mask[:k] = True
-        followers_keep_distance(a_xy, a_vel, a_head, a_len, a_wid, a_kind, a_mask,
-                                self.ego_size, self.horizon)
         a_on = np.full(A, -1.0)
         a_on[len(extra):len(extra) + len(agents)] = [a.on_road for a in agents]
         goal = world_to_local(ego, self.route.point(s_ego + self.radius))
@@ -356,7 +348,7 @@ class Perception:
             goal_xy=np.asarray(goal, dtype=np.float64), ego_v=np.asarray(ego.v, np.float64),
             agent_on_road=a_on, **self.traffic(ego, agents),
         )
-        return Perceived(scene, agents, n, s_ego, lat, list(lw["ids"]))
+        return Perceived(self.keep_followers(scene), agents, n, s_ego, lat, list(lw["ids"]))
 
 
     def keep_followers(self, scene: Scene) -> Scene:

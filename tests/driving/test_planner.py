@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 
 from lexsumo.driving.cases import get_case, pedestrian, perceive
-from lexsumo.driving.planner import Plan, Planner, PlannerConfig, lane_follow_start, window_lanes
+from lexsumo.driving.planner import Plan, Planner, PlannerConfig, window_lanes
 from lexsumo.driving.rules.driving import PAPER_RULES
 from lexsumo.driving.scene import MAX_AGENTS, EgoState, make_scene
+from lexsumo.driving.starts import lane_follow_start
 
 FAST = {"method": "time-scale", "starts": 2, "max_iter": 60}
 

@@ -13,8 +13,9 @@ import pytest
 
 from lexsumo.driving.scene import KIND_PEDESTRIAN, KIND_VEHICLE
 from lexsumo.sumo import lanes
+from lexsumo.sumo.footprints import FOLLOW_GAP, followers_keep_distance
 from lexsumo.sumo.network import load_network
-from lexsumo.sumo.perceive import FOLLOW_GAP, Perception, followers_keep_distance
+from lexsumo.sumo.perceive import Perception
 
 ROOT = Path(__file__).resolve().parents[2]
 

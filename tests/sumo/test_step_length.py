@@ -16,6 +16,7 @@ import pandas as pd
 import pytest
 from conftest import StubPlanner
 
+from lexsumo.bench.cities import path_length
 from lexsumo.driving.scene import EgoState, make_scene, world_to_local
 from lexsumo.run.api import run_scenario
 from lexsumo.sumo.controller import EgoController
@@ -97,7 +98,7 @@ def _metrics(d: Path) -> dict:
     run = json.loads((d / "run.json").read_text())
     dh = np.abs(np.remainder(np.diff(df.heading) + np.pi, 2 * np.pi) - np.pi)
     return {"ego": run["ego"], "steps": len(df),
-            "dist": float(np.hypot(np.diff(df.x), np.diff(df.y)).sum()),
+            "dist": path_length(df),
             "on_road": float((df.drivable_area <= 1e-6).mean()),
             "sumo_collisions": int(df.sumo_collision.sum()),
             "max_heading_jump": float(dh.max()), "v_max": float(df.speed.max())}
