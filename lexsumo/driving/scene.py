@@ -33,9 +33,12 @@ KIND_VEHICLE = 1
 # lane_ok levels: the route continues from the lane / drivable, the route does not
 # continue from it but its end is far / drivable, the ego must change to a route lane
 # before it ends (``route_lane`` rule) / not drivable (oncoming). Rules test
-# ``> LANE_DRIVABLE``; ``route_lane`` pulls off ``LANE_LEAVE`` lanes to ``> LANE_PREFERRED``.
+# ``> LANE_DRIVABLE``; ``route_lane`` pulls off ``LANE_LEAVE`` and ``LANE_SLOW`` lanes (a
+# speed-gain change chosen by ``lexsumo.sumo.lanechoice``: no stop at its end) to
+# ``> LANE_PREFERRED``.
 LANE_ROUTE = 1.0
 LANE_USABLE = 0.75
+LANE_SLOW = 0.7
 LANE_LEAVE = 0.6
 LANE_DRIVABLE = 0.5  # threshold: drivable
 LANE_PREFERRED = 0.9  # threshold: a route lane

@@ -61,6 +61,7 @@ from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
 from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.gui import GuiView
+from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry, load_network
 from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
@@ -203,6 +204,8 @@ class EgoController:
                                      float(getattr(cfg, "horizon", 1.5)))
         # the traffic rulebook's traffic_light rule has the stop lines: no extra wall
         self.perception.stop_walls = "traffic_light" not in self.rule_names
+        if not self.observe and "route_lane" in self.rule_names:  # speed-gain lane choice
+            self.perception.lane_choice = SpeedGain(self.net)
         self.perception.subscribe()
         self._compile(t)
         if not self.observe:

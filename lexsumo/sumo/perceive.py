@@ -42,6 +42,7 @@ from lexsumo.driving.scene import (
 from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
 from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
+from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import crop_polyline, project, run_out
 from lexsumo.sumo.route import RoutePath
@@ -143,6 +144,9 @@ class Perception:
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
+        self.lane_choice: SpeedGain | None = None  # the planner's speed-gain lane choice
+        self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
+        self._occ: list[tuple[str, float, float, float]] = []  # vehicles: lane, pos, v, len
         tc = sumo.constants
         self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
         self._tc = tc
@@ -214,7 +218,9 @@ class Perception:
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
              "ids": [], "s0": np.full(L, np.nan), "s1": np.full(L, np.nan)}
         s_now = self.route._last_s
-        best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # current edge: continues?
+        best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
+        if self.lane_choice is not None:
+            best = self.lane_choice.levels(best)
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
         starts = [self.net.lanes[idx[k]].shape[0] for k in order]
         ends = [self.net.lanes[idx[k]].shape[-1] for k in order]
@@ -255,6 +261,7 @@ class Perception:
         tc = self._tc
         out: list[Agent] = []
         lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
+        occ = self._occ = []
         seen: dict[str, tuple[float, float, float]] = {}
         for aid, r in res.items():
             if aid == self.ego_id or tc.VAR_POSITION not in r:
@@ -269,6 +276,7 @@ class Perception:
                 x, y = centre_from_front(px, py, yaw, length)
                 vx, vy = speed * c, speed * s
                 lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
+                occ.append((lane_id, r.get(tc.VAR_LANEPOSITION, 0.0), speed, length))
                 mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
@@ -315,10 +323,12 @@ class Perception:
         """
         xy = np.array([ego.x, ego.y])
         s_ego, lat = self.route.project(xy)
-        lw = self._lanes_world(xy)
-        lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
         extra = [e for e in (extra or []) if self.stop_walls]
         agents, n = self.agents(ego, t, MAX_AGENTS - len(extra))
+        if self.lane_choice is not None and self._choose(t, ego):
+            self._lane_cache_xy = None  # the lane levels changed: query again
+        lw = self._lanes_world(xy)
+        lane_xy = world_to_local(ego, lw["xy"]) * lw["mask"][:, None, None]
         A = MAX_AGENTS
         a_xy, a_vel = np.zeros((A, 2)), np.zeros((A, 2))
         a_head, a_len, a_wid = np.zeros(A), np.full(A, 0.5), np.full(A, 0.5)
@@ -350,6 +360,16 @@ class Perception:
         )
         return Perceived(self.keep_followers(scene), agents, n, s_ego, lat, list(lw["ids"]))
 
+    def _choose(self, t: float, ego: EgoState) -> bool:
+        """Update the speed-gain lane choice (:mod:`lexsumo.sumo.lanechoice`)."""
+        assert self.lane_choice is not None
+        try:
+            lane = self.sumo.vehicle.getLaneID(self.ego_id)
+            pos = float(self.sumo.vehicle.getLanePosition(self.ego_id))
+        except Exception:  # noqa: BLE001 - off the road network
+            return False
+        return self.lane_choice.update(t, lane, pos, ego.v, self.ego_size[0], self._best,
+                                       self._occ)
 
     def keep_followers(self, scene: Scene) -> Scene:
         """``scene`` with its followers' predictions capped (:func:`followers_keep_distance`),

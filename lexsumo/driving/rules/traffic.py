@@ -23,7 +23,7 @@ from lexsumo.driving.rules.geometry import (
     polyline_distance,
     split_rule,
 )
-from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE, LANE_LEAVE, LANE_PREFERRED
+from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE, LANE_PREFERRED, LANE_USABLE
 
 
 def _front(states: Any, ego_length: float) -> Any:
@@ -158,7 +158,9 @@ def curve_speed(a_lat_max: float = 3.0) -> RuleFn:
 def route_lane(tolerance: float = 0.1) -> RuleFn:
     """Change to a lane the route continues from before the current one ends.
 
-    ``Σ_k [nearest drivable lane of sample k is LANE_LEAVE] · max(0, d_k - tol)^2`` (m²),
+    ``Σ_k [nearest drivable lane of sample k is to leave] · max(0, d_k - tol)^2`` (m²), a
+    lane to leave having ``LANE_DRIVABLE < lane_ok < LANE_USABLE`` (``LANE_LEAVE``, or
+    ``LANE_SLOW``: a speed-gain change, ``lexsumo.sumo.lanechoice``),
     ``d_k`` the distance of the ego centre to the nearest route lane's centre line
     (``lane_ok > LANE_PREFERRED``). Zero in a route lane or a lane whose end is still far
     (``LANE_USABLE``), so a step can satisfy it; 0 without a route lane. Ranked above
@@ -172,7 +174,7 @@ def route_lane(tolerance: float = 0.1) -> RuleFn:
         dist = lane[0]  # (K, L)
         drive = scene.lane_mask & (scene.lane_ok > LANE_DRIVABLE)
         near = jnp.argmin(jnp.where(drive[None], dist, BIG), axis=1)  # (K,)
-        leave = jnp.abs(scene.lane_ok[near] - LANE_LEAVE) < 0.05
+        leave = scene.lane_ok[near] < LANE_USABLE - 0.01  # near is drivable
         route = scene.lane_mask & (scene.lane_ok > LANE_PREFERRED)
         d = jnp.min(jnp.where(route[None], dist, BIG), axis=1)
         g = jnp.where(leave & jnp.any(route), jnp.maximum(0.0, d - tol), 0.0)
