@@ -28,7 +28,7 @@ from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import project
 
-CHANGE_RESERVE = 80.0  # m before its end from which the ego leaves a non-continuing lane
+CHANGE_RESERVE = 150.0  # m before its end from which the ego leaves a non-continuing lane
 ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it
 STICKY_PAST = 1.0  # m past its line up to which a light SUMO dropped still binds
 STOP_BACK = 1.0  # m: a stop line lies this far before its lane's end (SUMO maps a front

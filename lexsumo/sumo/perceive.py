@@ -28,6 +28,7 @@ import numpy as np
 from lexsumo.driving.scene import (
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
+    LANE_LEAVE,
     LANE_POINTS,
     LANE_ROUTE,
     MAX_AGENTS,
@@ -219,6 +220,10 @@ class Perception:
              "ids": [], "s0": np.full(L, np.nan), "s1": np.full(L, np.nan)}
         s_now = self.route._last_s
         best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
+        # lanes of a route edge ahead that the route does not continue from (a widening:
+        # cross's 1 -> 3 lanes) are drivable lanes to leave; undrivable, the ego braked
+        # before them, then drove on into one and stood at its end for 45 s (cross at 1 s)
+        ahead = {e for e, _, s0, _ in self.route.edge_spans if s0 > s_now}
         if self.lane_choice is not None:
             best = self.lane_choice.levels(best)
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
@@ -240,7 +245,8 @@ class Perception:
             # junction shape): widened, so a turn's polyline kinks do not make every
             # motion from standstill leave the drivable area
             c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
-            c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes else 0.0)
+            c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes
+                                    else LANE_LEAVE if lane.edge in ahead else 0.0)
             c["speed"][row] = lane.speed
             c["mask"][row] = True
             c["ids"].append(lane.id)

@@ -156,11 +156,12 @@ def test_progress_rate_target_does_not_rise_with_a_faster_lane_ahead():
 
 
 def test_route_lane_pulls_off_a_lane_to_leave_only():
-    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_SLOW, LANE_USABLE
 
     fn = _rule("route_lane")
     st, t = _straight(10.0, y=LANE_W)  # in lane 1 all along
-    for level, violated in ((LANE_LEAVE, True), (LANE_USABLE, False), (LANE_ROUTE, False)):
+    for level, violated in ((LANE_LEAVE, True), (LANE_SLOW, True), (LANE_USABLE, False),
+                            (LANE_ROUTE, False)):
         scene = make_scene(_lanes(2, ok=[LANE_ROUTE, level]), [], (60, 0), 10.0)
         assert (float(fn(st, t, scene)) > 0.0) == violated, level
     leave = make_scene(_lanes(2, ok=[LANE_ROUTE, LANE_LEAVE]), [], (60, 0), 10.0)

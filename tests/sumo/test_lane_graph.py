@@ -37,16 +37,16 @@ def test_a_non_continuing_lane_is_usable_from_it_left_before_its_end_not_entered
     from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 
     # (lane, length drivable without a lane change, occupation, offset, continues, next)
-    best = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 150.0, 0.0, -1, False, ())]
-    pos = 10.0  # 140 m of e_1 remain: less than ENTER_RESERVE
-    assert lanes.ENTER_RESERVE > 140.0
+    best = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 180.0, 0.0, -1, False, ())]
+    pos = 10.0  # 170 m of e_1 remain: less than ENTER_RESERVE, more than CHANGE_RESERVE
+    assert lanes.ENTER_RESERVE > 170.0 > lanes.CHANGE_RESERVE
     on_it = lanes.best_lane_ok(_Sumo(best, pos, "e_1"), "ego")
     assert on_it == {"e_0": LANE_ROUTE, "e_1": LANE_USABLE}  # its own lane: usable
     beside = lanes.best_lane_ok(_Sumo(best, pos, "e_0"), "ego")
     assert beside == {"e_0": LANE_ROUTE, "e_1": LANE_LEAVE}  # drivable, to leave at once
     far = [("e_0", 500.0, 0.0, 0, True, ()), ("e_1", 400.0, 0.0, -1, False, ())]
     assert lanes.best_lane_ok(_Sumo(far, pos, "e_0"), "ego")["e_1"] == LANE_USABLE
-    end = lanes.best_lane_ok(_Sumo(best, 145.0, "e_1"), "ego")  # 5 m left, still on it:
+    end = lanes.best_lane_ok(_Sumo(best, 175.0, "e_1"), "ego")  # 5 m left, still on it:
     assert end == {"e_0": LANE_ROUTE, "e_1": LANE_LEAVE}  # drivable, change back (route_lane)
     # reaches the next edge (continues) but needs a lane change later (offset 1)
     later = [("e_0", 69.1, 0.0, 1, True, ()), ("e_1", 651.5, 0.0, 0, True, ())]

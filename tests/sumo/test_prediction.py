@@ -99,15 +99,17 @@ def test_a_light_dropped_at_the_line_keeps_binding_until_the_front_is_past_it():
 
 
 def test_a_lane_to_leave_has_an_active_stop_line_before_its_end():
-    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_USABLE
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE, LANE_SLOW, LANE_USABLE
 
     shape = np.array([[0.0, 0.0], [30.0, 0.0]])
     mk = lambda lid, internal=False: SimpleNamespace(  # noqa: E731
         id=lid, shape=shape, width=3.2, internal=internal)
-    net = SimpleNamespace(lane_index={"a": 0, "b": 1, "c": 2, ":j": 3},
-                          lanes=[mk("a"), mk("b"), mk("c"), mk(":j", True)])
-    rows = lanes.lane_end_rows(net, ["a", "b", "c", ":j", "gone"],
-                               [LANE_LEAVE, LANE_USABLE, LANE_ROUTE, LANE_LEAVE, LANE_LEAVE])
+    net = SimpleNamespace(lane_index={"a": 0, "b": 1, "c": 2, ":j": 3, "d": 4},
+                          lanes=[mk("a"), mk("b"), mk("c"), mk(":j", True), mk("d")])
+    # a speed-gain change's lane (LANE_SLOW) continues along the route: no stop line
+    rows = lanes.lane_end_rows(net, ["a", "b", "c", ":j", "gone", "d"],
+                               [LANE_LEAVE, LANE_USABLE, LANE_ROUTE, LANE_LEAVE, LANE_LEAVE,
+                                LANE_SLOW])
     assert len(rows) == 1 and rows[0]["active"] == 1.0
     assert rows[0]["xy"][0] == pytest.approx(30.0 - lanes.STOP_BACK)
     assert rows[0]["heading"] == pytest.approx(0.0) and rows[0]["half_width"] == 1.6
