@@ -141,7 +141,9 @@ def suite_key(planner: Planner, suite: list) -> str:
                              planner.config.horizon, planner.config.dt)).encode())
     for name, _, scene in suite:
         h.update(name.encode())
-        for a in scene:
+        for field, a in zip(scene._fields, scene, strict=True):
+            if field.startswith("area_") and not np.any(scene.area_mask):
+                continue  # no junction polygon: the key of the suites built before them
             h.update(np.ascontiguousarray(np.asarray(a, np.float64)).tobytes())
     return h.hexdigest()[:16]
 

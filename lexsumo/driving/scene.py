@@ -26,6 +26,8 @@ LANE_POINTS = 24
 MAX_AGENTS = 16
 MAX_STOPS = 8  # stop-line segments (traffic lights)
 MAX_ZONES = 8  # right-of-way conflict zones
+MAX_AREAS = 2  # paved junction polygons (drivable as a whole)
+AREA_POINTS = 24  # vertices per polygon (padded by repeating the last one)
 
 KIND_PEDESTRIAN = 0
 KIND_VEHICLE = 1
@@ -88,6 +90,9 @@ class Scene(NamedTuple):
     zone_t0: np.ndarray = np.zeros(MAX_ZONES)  # (Z,) s, a foe with priority predicted in
     zone_t1: np.ndarray = np.zeros(MAX_ZONES)  # (Z,) s, the zone over [t0, t1]
     zone_mask: np.ndarray = np.zeros(MAX_ZONES, dtype=bool)  # (Z,) bool, valid zones
+    area_xy: np.ndarray = np.zeros((MAX_AREAS, AREA_POINTS, 2))  # (J, Q, 2) m, the paved
+    # polygon of a junction on the route (closed: the last vertex joins the first)
+    area_mask: np.ndarray = np.zeros(MAX_AREAS, dtype=bool)  # (J,) bool, valid polygons
 
 
 def _pad(a: np.ndarray, n: int, fill: float = 0.0) -> np.ndarray:
@@ -117,6 +122,7 @@ def make_scene(
     ego_v: float,
     stops: list[dict] | None = None,
     zones: list[dict] | None = None,
+    areas: list[np.ndarray] | None = None,
 ) -> Scene:
     """Build a padded Scene from plain lists (local frame).
 
@@ -127,8 +133,8 @@ def make_scene(
     Lanes beyond MAX_LANES are dropped (callers sort by distance); beyond MAX_AGENTS
     agents the nearest are kept. NaN/inf or absurd values (negative speed, zero
     sizes, unknown kind) raise ValueError naming the field (``scene_checks``).
-    Traffic inputs (see :func:`traffic_fields`): agents' optional ``on_road``, ``stops``
-    and ``zones``.
+    Traffic inputs (see :func:`traffic_fields`): agents' optional ``on_road``, ``stops``,
+    ``zones`` and ``areas``.
     """
     L, A = MAX_LANES, MAX_AGENTS
     lanes, agents = list(lanes), list(agents)
@@ -163,11 +169,12 @@ def make_scene(
         agent_mask=agent_mask,
         goal_xy=np.asarray(goal_xy, dtype=np.float64),
         ego_v=np.asarray(ego_v, dtype=np.float64),
-        **traffic_fields(agents, stops or [], zones or []),
+        **traffic_fields(agents, stops or [], zones or [], areas or []),
     )
 
 
-def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict]) -> dict:
+def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict],
+                   areas: list[np.ndarray] = ()) -> dict:
     """The padded traffic-rule fields of a Scene from plain lists (local frame).
 
     agents: optional ``on_road`` (1 road/crossing, 0 sidewalk, -1 unknown).
@@ -175,6 +182,8 @@ def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict]) -> 
         ``half_width`` m, ``active`` (1 must stop, 0 may pass). At most MAX_STOPS.
     zones: ``xy (2,)`` m, ``radius`` m, ``t0``/``t1`` s (a foe with priority predicted in
         the zone over [t0, t1]). At most MAX_ZONES.
+    areas: junction polygons ``(n, 2)`` m, n >= 3 (:func:`area_polygon` fits them to
+        AREA_POINTS vertices). At most MAX_AREAS.
     """
     on_road = np.full(MAX_AGENTS, ON_ROAD_UNKNOWN)
     for i, a in enumerate(list(agents)[:MAX_AGENTS]):
@@ -194,7 +203,43 @@ def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict]) -> 
         out["zone_radius"][i] = z["radius"]
         out["zone_t0"][i], out["zone_t1"][i] = z["t0"], z["t1"]
         out["zone_mask"][i] = True
+    out["area_xy"] = np.zeros((MAX_AREAS, AREA_POINTS, 2))
+    out["area_mask"] = np.zeros(MAX_AREAS, dtype=bool)
+    for i, poly in enumerate(list(areas)[:MAX_AREAS]):
+        out["area_xy"][i] = area_polygon(poly)
+        out["area_mask"][i] = True
     return out
+
+
+def area_polygon(poly: np.ndarray, n: int = AREA_POINTS) -> np.ndarray:
+    """A polygon ``(k, 2)`` as ``n`` vertices ``(n, 2)``: padded by repeating its last
+    vertex (a zero-length edge); with more than ``n`` its convex hull, decimated evenly
+    if that is still too long (a junction's paved area is nearly convex)."""
+    p = np.asarray(poly, dtype=np.float64).reshape(-1, 2)
+    if len(p) > 1 and np.allclose(p[0], p[-1]):
+        p = p[:-1]  # SUMO closes some shapes
+    if len(p) > n:
+        p = _hull(p)
+        if len(p) > n:
+            p = p[np.linspace(0, len(p) - 1, n).round().astype(int)]
+    return np.concatenate([p, np.repeat(p[-1:], n - len(p), axis=0)])
+
+
+def _hull(p: np.ndarray) -> np.ndarray:
+    """Convex hull (counter-clockwise, monotone chain) of points ``(k, 2)``."""
+    pts = sorted(map(tuple, p))
+
+    def half(seq: list) -> list:
+        out: list = []
+        for q in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (q[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (q[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(q)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    return np.asarray(lower[:-1] + upper[:-1], dtype=np.float64)
 
 
 def world_to_local(ego: EgoState, xy: np.ndarray) -> np.ndarray:

@@ -147,6 +147,9 @@ def check_scene(scene: Any) -> None:
             i = int(np.flatnonzero(mask)[int(np.argmin(ok))])
             _bounded(a[i], f"scene.{name}[{i}]", lo, hi, open_lo=open_lo)
     _coords(np.asarray(scene.agent_xy)[am], "scene.agent_xy", None)
+    if hasattr(scene, "area_xy"):
+        _coords(np.asarray(scene.area_xy)[np.asarray(scene.area_mask, bool)],
+                "scene.area_xy", None)
     vel = _arr(np.asarray(scene.agent_vel)[am], "scene.agent_vel", None)
     if vel.size and np.hypot(vel[:, 0], vel[:, 1]).max() > SPEED_MAX:
         raise ValueError(f"scene.agent_vel: speed beyond {SPEED_MAX:g} m/s")

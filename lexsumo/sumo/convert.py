@@ -64,7 +64,8 @@ def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
     """``scene`` (local frame of the ego at time 0) seen from the ego at ``pose = (x m,
     y m, yaw rad)`` of that frame, ``tau`` s later, at speed ``v`` m/s: lanes and goal
     moved rigidly, agents advanced by their constant-velocity prediction (``agent_xy +
-    tau · agent_vel``) and then moved, stop lines moved, right-of-way zones moved with
+    tau · agent_vel``) and then moved, stop lines and junction polygons moved,
+    right-of-way zones moved with
     their time windows shifted by ``tau`` (a window already over is dropped); padded rows
     stay zero. Lane speeds are kept."""
     x, y, yaw = pose
@@ -87,6 +88,8 @@ def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
         sm = scene.stop_half_width > 0
         out = out._replace(stop_xy=move(scene.stop_xy) * sm[:, None],
                            stop_heading=np.where(sm, scene.stop_heading - yaw, 0.0))
+    if hasattr(scene, "area_xy"):  # junction polygons: rigid
+        out = out._replace(area_xy=move(scene.area_xy) * scene.area_mask[:, None, None])
     if hasattr(scene, "zone_xy"):
         zm = scene.zone_mask & (scene.zone_t1 - tau > 0)
         out = out._replace(zone_xy=move(scene.zone_xy) * zm[:, None], zone_mask=zm,

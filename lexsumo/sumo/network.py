@@ -43,6 +43,7 @@ class LaneGeom:
     length: float
     internal: bool
     allowed: frozenset = field(default_factory=frozenset)  # vClasses, empty = sidewalk etc.
+    junction: str = ""  # internal lanes: the junction they cross
 
 
 class NetworkGeometry:
@@ -73,6 +74,10 @@ class NetworkGeometry:
         self.crossings: dict[str, tuple[np.ndarray, float]] = {}  # lane id -> (shape, width)
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
         self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
+        # junction id -> paved polygon (Q, 2) m world (``junction.getShape``, >= 3 points)
+        self.junction_shapes: dict[str, np.ndarray] = {
+            n.getID(): np.asarray(n.getShape(), dtype=float)[:, :2] for n in net.getNodes()
+            if len(n.getShape()) >= 3}
         self._read_lanes(net)
         self._read_connections(net)
         self._build_grid()
@@ -101,6 +106,7 @@ class NetworkGeometry:
                     id=lane.getID(), edge=eid, index=lane.getIndex(), shape=shape, s=s,
                     width=float(lane.getWidth()), speed=float(lane.getSpeed()),
                     length=float(s[-1]), internal=func == "internal", allowed=allowed,
+                    junction=edge.getFromNode().getID() if func == "internal" else "",
                 )
                 self.lane_index[lg.id] = len(self.lanes)
                 self.edge_lanes[eid].append(len(self.lanes))

@@ -32,6 +32,7 @@ from lexsumo.driving.scene import (
     LANE_POINTS,
     LANE_ROUTE,
     MAX_AGENTS,
+    MAX_AREAS,
     MAX_LANES,
     EgoState,
     Scene,
@@ -64,6 +65,7 @@ JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and p
 # Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
 # exits: no motion from standstill stayed on the drivable area, the ego stood for good)
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
+SIGHT_DECEL = 4.5  # m/s², the braking that sets the speed on sight (``v_sight``)
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
@@ -146,6 +148,11 @@ class Perception:
         self._lane_cache: list[dict] = []
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         self.lane_choice: SpeedGain | None = None  # the planner's speed-gain lane choice
+        self._v = 0.0  # m/s, the ego's speed at the last perceive (lane window length)
+        # driving on sight (StVO §3 (1)): able to stop within the perceived radius at
+        # SIGHT_DECEL; at 27 m/s on A10KW a slow leader appeared 60 m ahead and the ego,
+        # braking hard, swerved into the next lane (a collision)
+        self.v_sight = math.sqrt(2.0 * SIGHT_DECEL * max(self.radius - ego_size[0] - 1.0, 1.0))
         self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
         self._occ: list[tuple[str, float, float, float]] = []  # vehicles: lane, pos, v, len
         tc = sumo.constants
@@ -175,10 +182,16 @@ class Perception:
         for e, _, s0, s1 in self.route.edge_spans:
             for k in self.net.edge_lanes.get(e, []):
                 spans.setdefault(k, []).append((s0, s1))
+        areas: dict[str, tuple[float, float]] = {}  # junction id -> route arc span, m
         for a, b, s0, s1 in self.route.junction_spans:
             for v in self.net._via.get((a, b), []):
                 spans.setdefault(self.net.lane_index[v], []).append((s0, s1))
+                jid = self.net.lanes[self.net.lane_index[v]].junction
+                if jid in self.net.junction_shapes:
+                    lo, hi = areas.get(jid, (s0, s1))
+                    areas[jid] = (min(lo, s0), max(hi, s1))
         self._spans = spans
+        self._areas = sorted(areas.items(), key=lambda kv: kv[1])
 
     def _span(self, lane: int, s_ego: float) -> tuple[float, float]:
         """The route span of ``lane`` nearest the ego's arc length (nan, nan) if none."""
@@ -226,7 +239,11 @@ class Perception:
         ahead = {e for e, _, s0, _ in self.route.edge_spans if s0 > s_now}
         if self.lane_choice is not None:
             best = self.lane_choice.levels(best)
-        back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
+        # ahead: what the horizon reaches at the current speed plus a car length (a front
+        # corner past a window's end is off the drivable area: at 30 m/s on A10KW the
+        # 40 m window capped the ego at 25 m/s)
+        reach = self._v * self.horizon + self.ego_size[0] + 10.0
+        back, fwd = LANE_BACK, min(max(LANE_AHEAD, reach), self.radius)
         starts = [self.net.lanes[idx[k]].shape[0] for k in order]
         ends = [self.net.lanes[idx[k]].shape[-1] for k in order]
         for row, k in enumerate(order):
@@ -247,12 +264,16 @@ class Perception:
             c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
             c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes
                                     else LANE_LEAVE if lane.edge in ahead else 0.0)
-            c["speed"][row] = lane.speed
+            c["speed"][row] = min(lane.speed, self.v_sight)
             c["mask"][row] = True
             c["ids"].append(lane.id)
             if idx[k] in self.ok_lanes:
                 c["s0"][row], c["s1"][row] = self._span(int(idx[k]), s_now)
         c["on_route"] = ~np.isnan(c["s0"])
+        # the paved polygons of the route's junctions within the lane window, nearest first
+        near = [(max(s0 - s_now, s_now - s1, 0.0), jid) for jid, (s0, s1) in self._areas
+                if s1 >= s_now - back and s0 <= s_now + fwd]
+        c["areas"] = [self.net.junction_shapes[jid] for _, jid in sorted(near)[:MAX_AREAS]]
         self._lane_cache_xy, self._lane_cache = xy.copy(), c
         return c
 
@@ -330,6 +351,7 @@ class Perception:
         xy = np.array([ego.x, ego.y])
         s_ego, lat = self.route.project(xy)
         extra = [e for e in (extra or []) if self.stop_walls]
+        self._v = ego.v
         agents, n = self.agents(ego, t, MAX_AGENTS - len(extra))
         if self.lane_choice is not None and self._choose(t, ego):
             self._lane_cache_xy = None  # the lane levels changed: query again
@@ -410,6 +432,7 @@ class Perception:
             z["xy"] = world_to_local(ego, z["xy"])
         zones.sort(key=lambda z: float(np.hypot(*z["xy"])))
         stops.sort(key=lambda st: float(np.hypot(*st["xy"])))
-        out = traffic_fields([], stops, zones)
+        areas = [world_to_local(ego, p) for p in self._lane_cache["areas"]]
+        out = traffic_fields([], stops, zones, areas)
         del out["agent_on_road"]
         return out

@@ -172,3 +172,48 @@ def test_route_lane_pulls_off_a_lane_to_leave_only():
     drivable = get_rule("drivable_area").fn
     assert float(drivable(st, t, leave)) == 0.0  # a lane to leave is still drivable
     assert float(_rule("lane_centering", lanes="ok")(st, t, leave)) == 0.0
+
+
+def test_junction_polygon_is_drivable_and_its_outside_distance_is_exact():
+    from lexsumo.driving.rules.geometry import outside_areas
+    from lexsumo.driving.scene import AREA_POINTS, area_polygon
+
+    square = np.array([[0.0, -10.0], [20.0, -10.0], [20.0, 10.0], [0.0, 10.0]])
+    poly = area_polygon(square)
+    assert poly.shape == (AREA_POINTS, 2) and np.all(poly[4:] == square[-1])
+    a = np.linspace(0, 6.2, 60)
+    many = np.stack([np.cos(a) * 10, np.sin(a) * 10], axis=1)
+    assert area_polygon(many).shape == (AREA_POINTS, 2)  # hull, decimated
+    scene = make_scene(_lanes(1), [], (60, 0), 5.0, areas=[square])
+    p = jnp.asarray([[5.0, 0.0], [25.0, 0.0], [5.0, -13.0], [-1.0, 11.0]])
+    d = np.asarray(outside_areas(p, scene.area_xy, scene.area_mask))
+    assert d[0] == 0.0  # inside
+    np.testing.assert_allclose(d[1:], [5.0, 3.0, np.sqrt(2.0)], atol=1e-6)
+    # without a polygon: BIG (the lanes decide)
+    none = make_scene(_lanes(1), [], (60, 0), 5.0)
+    assert float(outside_areas(p, none.area_xy, none.area_mask)[0]) >= 1e3
+
+    # the ego 6 m left of a single lane: off the road, unless inside the junction polygon
+    fn = _rule("drivable_area", areas=True, exact=True, ego_length=4.5, ego_width=1.8)
+    st, t = _straight(2.0, y=6.0)
+    st = st.at[:, 0].add(5.0)  # x 5.2 .. 8 m: the whole footprint inside the square
+    assert float(fn(st, t, none)) > 1.0
+    assert float(fn(st, t, scene)) == 0.0
+    g = jax.grad(lambda s: fn(s, t, none))(st)
+    assert float(g[:, 1].sum()) > 0.0  # moving right (to the lane) lowers it
+
+
+def test_exact_corner_distance_on_a_curved_lane():
+    # a 12 m-radius left curve; the ego on its centre line, tangent to it
+    R, a = 12.0, np.linspace(-0.8, 0.8, 40)
+    xy = np.stack([R * np.sin(a), R - R * np.cos(a)], axis=1)
+    scene = make_scene([{"xy": xy, "width": 3.2, "ok": True, "speed": 10.0}], [], (20, 5), 3.0)
+    th = np.linspace(0.0, 0.4, 15)  # driving along the arc
+    st = jnp.asarray(np.stack([R * np.sin(th), R - R * np.cos(th), th, np.full(15, 3.0)], 1))
+    t = jnp.asarray(np.arange(1, 16) * 0.1)
+    exact = _rule("drivable_area", exact=True, ego_length=4.5, ego_width=1.8)
+    assert float(exact(st, t, scene)) == 0.0  # every corner within 1.6 m of the arc
+    off = st.at[:, 1].add(1.5)  # 1.5 m further left: a corner leaves the lane
+    assert float(exact(off, t, scene)) > 0.0
+    with pytest.raises(ValueError, match="exact"):
+        get_rule("drivable_area", exact="yes")

@@ -27,10 +27,12 @@ from lexsumo.driving.rules.geometry import (
     capsule_ends,
     capsule_ends_distance,
     capsule_layout,
+    corners,
     disc_centres,
     disc_layout,
     dot2,
     ego_velocity,
+    outside_areas,
     polyline_distance,
     safe_norm,
     split_rule,
@@ -157,26 +159,46 @@ def _min_over(dist: Any, select: Any) -> Any:
     return jnp.min(jnp.where(select, dist, BIG), axis=-1)
 
 
-def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
+def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
+                  areas: bool = False, exact: bool = False) -> RuleFn:
     """How far the ego footprint lies outside the lanes whose direction matches the route.
 
     ``Σ_k Σ_corners min_{ok lanes} (max(0, |e_c| - w/2) + over)^2`` (m²): ``e_c`` is a
     footprint corner's lateral offset in the lane's frame at the segment nearest the
     ego centre (exact on straight lanes), ``over`` the distance beyond the lane's
-    ends. Oncoming lanes (``lane_ok = 0``) and off-road count as outside.
+    ends. Oncoming lanes (``lane_ok = 0``) and off-road count as outside. ``exact``
+    (traffic rulebook): ``max(0, d_c - w/2)`` with ``d_c`` the corner's distance to the
+    lane's polyline, exact on curves too (the centre's segment frame put the rear corner
+    of a car in a 10 m-radius ramp 0.2 m "outside" a lane it was inside, and no motion
+    from standstill was allowed: A10KW at 1 s). ``areas``
+    (traffic rulebook): a corner inside one of the Scene's junction polygons
+    (``scene.area_xy``) is inside, outside them its distance to the nearest counts if
+    smaller (``geometry.outside_areas``).
     """
     ox = jnp.array([0.5, 0.5, -0.5, -0.5]) * ego_length
     oy = jnp.array([0.5, -0.5, -0.5, 0.5]) * ego_width
+    for key, val in (("areas", areas), ("exact", exact)):
+        if not isinstance(val, bool):
+            raise ValueError(f"{key}: expected true or false, got {val!r}")
 
     def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
-        _, lat, theta, over = lane
-        rel = states[:, 2:3] - theta  # (K, L)
-        e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
-             + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
-        out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
-        out = out + over[:, :, None]
         ok = scene.lane_mask & (scene.lane_ok > 0.5)
-        o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
+        if exact or areas:
+            cs = corners(states, ego_length, ego_width)  # (K, 4, 2)
+        if exact:
+            d = polyline_distance(cs, scene.lane_xy, ok)  # (K, 4, L)
+            out = jnp.maximum(0.0, d - 0.5 * scene.lane_width)
+            o = jnp.min(jnp.where(ok, out, BIG), axis=-1)  # (K, 4)
+        else:
+            _, lat, theta, over = lane
+            rel = states[:, 2:3] - theta  # (K, L)
+            e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
+                 + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
+            out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
+            out = out + over[:, :, None]
+            o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
+        if areas:
+            o = jnp.minimum(o, outside_areas(cs, scene.area_xy, scene.area_mask))
         return jnp.sum(o * o)
 
     return split_rule(core, uses_lane=True)

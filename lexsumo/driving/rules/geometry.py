@@ -91,6 +91,26 @@ def polyline_distance(p: Any, lane_xy: Any, lane_mask: Any) -> Any:
     return jnp.where(lane_mask, min_last(dist), BIG)
 
 
+def outside_areas(p: Any, area_xy: Any, area_mask: Any) -> Any:
+    """Distance (m) of points ``p (..., 2)`` outside the union of the closed polygons
+    ``area_xy (J, Q, 2)`` (``area_mask (J,)``) -> ``(...)``: 0 inside one, ``BIG``
+    without any. Inside by the crossing number (no gradient: a point inside gets none,
+    as a satisfied rule must), outside the distance to the nearest edge."""
+    a = area_xy
+    b = jnp.roll(area_xy, -1, axis=1)  # (J, Q, 2): edge i runs a_i -> a_{i+1}
+    e = b - a
+    q = p[..., None, None, :] - a  # (..., J, Q, 2)
+    t = jnp.clip(dot2(q, e) / (dot2(e, e) + 1e-12), 0.0, 1.0)
+    dist = min_last(safe_norm(q - t[..., None] * e))  # (..., J)
+    py, px = p[..., None, None, 1], p[..., None, None, 0]
+    spans = (a[..., 1] > py) != (b[..., 1] > py)  # the edge spans the point's y
+    den = jnp.where(spans, e[..., 1], 1.0)
+    cross = spans & (px < a[..., 0] + (py - a[..., 1]) * e[..., 0] / den)
+    inside = jnp.sum(cross.astype(jnp.int32), axis=-1) % 2 == 1  # (..., J)
+    out = jnp.where(area_mask, jnp.where(inside, 0.0, dist), BIG)
+    return min_last(out)
+
+
 def min_last(x: Any) -> Any:
     """``jnp.min(x, axis=-1)`` as a chain of elementwise minima (exact: min does not
     round), which XLA fuses with its operands instead of calling a library reduce."""
