@@ -218,9 +218,9 @@ def progress_rate(margin: float = 1.0) -> RuleFn:
 #: the traffic rulebook (docs/RULES.md), most important first: rule tables
 TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     {"name": "avoid_collision", "footprint": "capsule", "lane_type": True},
-    # exact corner distances (curves) and the junctions' paved polygons as drivable
-    # (docs/RULES.md, "Scene inputs")
-    {"name": "drivable_area", "areas": True, "exact": True},
+    # exact corner distances (curves); the junction polygons (areas=True) are not on by
+    # default: the ego stood at rank 8 off its lane inside one (docs/RULES.md)
+    {"name": "drivable_area", "exact": True},
     {"name": "traffic_light"},
     {"name": "right_of_way"},
     # corridor 0.6 m: (w_e + w_a)/2 + 0.6 = 2.4 m, so a half-lane swerve does not leave a
