@@ -34,7 +34,6 @@ from lexsumo.driving.scene import (
     MAX_LANES,
     EgoState,
     Scene,
-    resample_polyline,
     traffic_fields,
     vec_world_to_local,
     world_to_local,
@@ -43,8 +42,9 @@ from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
 from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
 from lexsumo.sumo.network import NetworkGeometry
-from lexsumo.sumo.polyline import crop_polyline, project, run_out
+from lexsumo.sumo.polyline import run_out
 from lexsumo.sumo.route import RoutePath
+from lexsumo.sumo.windows import lane_windows, pad_lanes
 
 __all__ = ["Agent", "Perceived", "Perception", "person_vars", "vehicle_vars"]
 
@@ -111,9 +111,11 @@ class Perceived:
     lane_ids: list[str] = field(default_factory=list)
 
 
-def _meets(p: np.ndarray, others: list[np.ndarray], tol: float = 0.1) -> bool:
-    """Whether point ``p (2,)`` is within ``tol`` m of one of ``others``."""
-    return any(abs(p[0] - q[0]) < tol and abs(p[1] - q[1]) < tol for q in others)
+def _meets(p: np.ndarray, others: np.ndarray, tol: float = 0.1) -> np.ndarray:
+    """Whether each point ``p (m, 2)`` is within ``tol`` m (per axis) of one of ``others
+    (n, 2)`` -> ``(m,)`` bool."""
+    d = np.abs(p[:, None, :] - others[None, :, :]) < tol
+    return (d[..., 0] & d[..., 1]).any(axis=1)
 
 
 class Perception:
@@ -142,6 +144,7 @@ class Perception:
         self._foe_cache: dict = {}
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
+        self._pad_cache: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         tc = sumo.constants
         self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
@@ -216,20 +219,19 @@ class Perception:
         s_now = self.route._last_s
         best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # current edge: continues?
         back, fwd = LANE_BACK, min(LANE_AHEAD, self.radius)
-        starts = [self.net.lanes[idx[k]].shape[0] for k in order]
-        ends = [self.net.lanes[idx[k]].shape[-1] for k in order]
-        for row, k in enumerate(order):
-            lane = self.net.lanes[idx[k]]
-            shape, arc = lane.shape, lane.s
+        rows = [self.net.lanes[idx[k]] for k in order]
+        if rows:
             # joints with the next / previous Scene lane run on straight JOINT_RUN m
-            fwd_run = JOINT_RUN if _meets(shape[-1], starts) else 0.0
-            if lane.edge == self.route.edges[-1]:  # the route ends here: a straight run-out
-                fwd_run = fwd + LANE_BACK
-            shape, arc = run_out(shape, arc, fwd_run,
-                                 JOINT_RUN if _meets(shape[0], ends) else 0.0)
-            s_c, _ = project(shape, arc, xy)
-            poly = crop_polyline(shape, arc, s_c - back, s_c + fwd)
-            c["xy"][row] = resample_polyline(poly, LANE_POINTS)
+            starts = np.array([ln.shape[0] for ln in rows])
+            ends = np.array([ln.shape[-1] for ln in rows])
+            fwd_runs = np.where(_meets(ends, starts), JOINT_RUN, 0.0)
+            back_runs = np.where(_meets(starts, ends), JOINT_RUN, 0.0)
+            last = self.route.edges[-1]  # the route ends here: a straight run-out
+            key = tuple((int(idx[k]), fwd + LANE_BACK if ln.edge == last else float(f),
+                         float(b)) for k, ln, f, b in zip(order, rows, fwd_runs, back_runs,
+                                                          strict=True))
+            c["xy"][:len(rows)] = lane_windows(*self._padded(key), xy, back, fwd, LANE_POINTS)
+        for row, (k, lane) in enumerate(zip(order, rows, strict=True)):
             # a junction's internal lanes lie inside its paved polygon (the Scene has no
             # junction shape): widened, so a turn's polyline kinks do not make every
             # motion from standstill leave the drivable area
@@ -243,6 +245,20 @@ class Perception:
         c["on_route"] = ~np.isnan(c["s0"])
         self._lane_cache_xy, self._lane_cache = xy.copy(), c
         return c
+
+    def _padded(self, key: tuple[tuple[int, float, float], ...]
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The Scene lanes ``key`` = ((lane index, run-out ahead m, run-out behind m), ...)
+        extended (:func:`run_out`) and padded (:func:`pad_lanes`); cached, the lane set
+        changes far less often than the ego moves 2 m."""
+        hit = self._pad_cache.get(key)
+        if hit is None:
+            if len(self._pad_cache) > 64:
+                self._pad_cache.clear()
+            ext = [run_out(self.net.lanes[i].shape, self.net.lanes[i].s, f, b)
+                   for i, f, b in key]
+            hit = self._pad_cache[key] = pad_lanes([e[0] for e in ext], [e[1] for e in ext])
+        return hit
 
     # ----------------------------------------------------------------- agents
     def agents(self, ego: EgoState, t: float, keep: int | None = None
