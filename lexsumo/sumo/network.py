@@ -170,6 +170,7 @@ class NetworkGeometry:
                 for cy in range(c_lo[k, 1], c_hi[k, 1] + 1):
                     cells.setdefault((cx, cy), []).append(k)
         self._cells = {c: np.asarray(v, dtype=int) for c, v in cells.items()}
+        self._near: dict[tuple, np.ndarray] = {}  # (cell box, vclass) -> segment indices
 
     def _mask_for(self, vclass: str) -> np.ndarray:
         m = self.allowed_mask.get(vclass)
@@ -177,6 +178,22 @@ class NetworkGeometry:
             m = np.array([vclass in ln.allowed for ln in self.lanes], dtype=bool)
             self.allowed_mask[vclass] = m
         return m
+
+    def _candidates(self, cells: tuple[int, int, int, int], vclass: str) -> np.ndarray:
+        """Sorted indices of the ``vclass`` segments in grid cells ``(x0, y0, x1, y1)``
+        (inclusive); cached: an ego's query box moves by whole cells."""
+        key = (cells, vclass)
+        idx = self._near.get(key)
+        if idx is None:
+            x0, y0, x1, y1 = cells
+            parts = [self._cells[(cx, cy)] for cx in range(x0, x1 + 1)
+                     for cy in range(y0, y1 + 1) if (cx, cy) in self._cells]
+            idx = np.unique(np.concatenate(parts)) if parts else np.zeros(0, dtype=int)
+            idx = idx[self._mask_for(vclass)[self.seg_lane[idx]]]
+            if len(self._near) > 4096:
+                self._near.clear()
+            self._near[key] = idx
+        return idx
 
     def lanes_near(
         self, xy: np.ndarray, radius: float, vclass: str = "passenger"
@@ -188,16 +205,7 @@ class NetworkGeometry:
         x, y = float(xy[0]), float(xy[1])
         c0 = np.floor((np.array([x, y]) - radius - self._origin) / GRID_CELL).astype(int)
         c1 = np.floor((np.array([x, y]) + radius - self._origin) / GRID_CELL).astype(int)
-        parts = [
-            self._cells[(cx, cy)]
-            for cx in range(c0[0], c1[0] + 1)
-            for cy in range(c0[1], c1[1] + 1)
-            if (cx, cy) in self._cells
-        ]
-        if not parts:
-            return np.zeros(0, dtype=int), np.zeros(0)
-        idx = np.unique(np.concatenate(parts))
-        idx = idx[self._mask_for(vclass)[self.seg_lane[idx]]]
+        idx = self._candidates((int(c0[0]), int(c0[1]), int(c1[0]), int(c1[1])), vclass)
         if len(idx) == 0:
             return np.zeros(0, dtype=int), np.zeros(0)
         d = _point_seg_dist(np.array([x, y]), self.seg[idx])
