@@ -126,8 +126,64 @@ def select_agents(agents: list[dict[str, Any]], n: int) -> list[dict[str, Any]]:
     return [agents[i] for i in keep]
 
 
+_POS = float(np.nextafter(0.0, 1.0))  # an open lower bound 0 as a closed one
+#: Scene fields check_scene bounds -> (lo, hi), the bounds inclusive
+_RANGES = {"ego_v": (0.0, SPEED_MAX), "goal_xy": (-COORD_MAX, COORD_MAX),
+           "lane_xy": (-COORD_MAX, COORD_MAX), "lane_width": (_POS, SIZE_MAX),
+           "lane_speed": (0.0, SPEED_MAX), "agent_heading": (-HEADING_MAX, HEADING_MAX),
+           "agent_length": (_POS, SIZE_MAX), "agent_width": (_POS, SIZE_MAX),
+           "agent_mass": (_POS, MASS_MAX), "agent_xy": (-COORD_MAX, COORD_MAX),
+           "agent_vel": (-SPEED_MAX, SPEED_MAX)}
+_LANE_FIELDS = ("lane_xy", "lane_width", "lane_speed")
+_AGENT_FIELDS = ("agent_heading", "agent_length", "agent_width", "agent_mass", "agent_xy",
+                 "agent_vel", "agent_kind")
+_BOUNDS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}  # field shapes -> (lo, hi) flat
+
+
+def _all_in_range(scene: Any) -> bool:
+    """Whether every entry of ``scene``, masked or not, passes :func:`check_scene`'s tests
+    (a sufficient condition, a few numpy calls; the bounds built once per shape)."""
+    try:
+        arr = [np.asarray(getattr(scene, f)) for f in _RANGES]
+        lm, am = np.asarray(scene.lane_mask), np.asarray(scene.agent_mask)
+        kind = np.asarray(scene.agent_kind)
+    except Exception:  # noqa: BLE001 - the full check names the field
+        return False
+    f = dict(zip(_RANGES, arr, strict=True), agent_kind=kind)
+
+    def rows(names: tuple[str, ...]) -> set[int]:
+        return {f[n].shape[0] if f[n].ndim else -1 for n in names}
+
+    if (any(a.dtype != np.float64 for a in arr) or lm.dtype != bool or am.dtype != bool
+            or f["ego_v"].shape != () or f["goal_xy"].shape != (2,) or lm.ndim != 1
+            or am.ndim != 1 or f["agent_vel"].shape != (len(am), 2)
+            or rows(_LANE_FIELDS) != {len(lm)} or rows(_AGENT_FIELDS) != {len(am)}):
+        return False
+    del f["agent_kind"]
+    key = tuple(a.shape for a in arr)
+    b = _BOUNDS.get(key)
+    if b is None:
+        lo = np.concatenate([np.full(a.size, _RANGES[n][0]) for n, a in f.items()])
+        hi = np.concatenate([np.full(a.size, _RANGES[n][1]) for n, a in f.items()])
+        b = _BOUNDS[key] = (lo, hi)
+    flat = np.concatenate([a.ravel() for a in arr])
+    vel = f["agent_vel"]
+    return bool(((flat >= b[0]) & (flat <= b[1])).all()
+                and (np.hypot(vel[:, 0], vel[:, 1]) <= SPEED_MAX).all()
+                and ((kind == 0) | (kind == 1)).all())
+
+
 def check_scene(scene: Any) -> None:
-    """Validate a built Scene's valid entries (masks applied)."""
+    """Validate a built Scene's valid entries (masks applied). A Scene whose every entry
+    is in range (the padding included, as ``Perception`` and ``make_scene`` build them)
+    passes in a few numpy calls; otherwise each field is checked and the first bad one
+    named."""
+    if not _all_in_range(scene):
+        check_fields(scene)
+
+
+def check_fields(scene: Any) -> None:
+    """:func:`check_scene` field by field: a ValueError naming the first bad entry."""
     lm = np.asarray(scene.lane_mask, bool)
     am = np.asarray(scene.agent_mask, bool)
     _bounded(scene.ego_v, "scene.ego_v", 0.0, SPEED_MAX)
