@@ -255,8 +255,10 @@ class Planner:
         return local
 
     def _violations_dict(self, v: np.ndarray) -> dict[str, float]:
-        v = np.nan_to_num(np.asarray(v, float), nan=_FINITE_MAX, posinf=_FINITE_MAX)
-        return {n: float(x) for n, x in zip(self.rule_names, v, strict=True)}
+        v = np.asarray(v, float)
+        if not np.isfinite(v).all():
+            v = np.nan_to_num(v, nan=_FINITE_MAX, posinf=_FINITE_MAX)
+        return dict(zip(self.rule_names, v.tolist(), strict=True))
 
     def plan(self, scene: Scene) -> Plan:
         """Solve the rulebook on ``scene``; never NaN/inf (see the module doc)."""

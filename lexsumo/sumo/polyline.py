@@ -44,15 +44,19 @@ def run_out(shape: np.ndarray, s: np.ndarray, length: float, before: float = 0.0
     return shape, s
 
 
-def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, float]:
-    """Arc length and signed lateral offset (+ left) of point ``p`` on polyline ``shape``."""
+def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray, seg: np.ndarray | None = None
+            ) -> tuple[float, float]:
+    """Arc length and signed lateral offset (+ left) of point ``p`` on polyline ``shape``;
+    ``seg``: its segments ``(K-1, 4)`` if already at hand (``hstack([shape[:-1], shape[1:]])``)."""
     k = 0  # one segment (a straight lane): the nearest without the distances
     if len(shape) > 2:
-        k = int(np.argmin(_point_seg_dist(p, np.hstack([shape[:-1], shape[1:]]))))
+        if seg is None:
+            seg = np.hstack([shape[:-1], shape[1:]])
+        k = int(np.argmin(_point_seg_dist(p, seg)))
     a, b = shape[k], shape[k + 1]
     ab = b - a
-    L = float(np.hypot(*ab)) or 1e-9
-    t = float(np.clip(np.dot(p - a, ab) / (L * L), 0.0, 1.0))
+    L = float(np.hypot(ab[0], ab[1])) or 1e-9
+    t = float(min(max(np.dot(p - a, ab) / (L * L), 0.0), 1.0))  # np.clip, NaN kept
     lat = float((ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / L)
     return float(s[k] + t * L), lat
 
@@ -60,8 +64,8 @@ def project(shape: np.ndarray, s: np.ndarray, p: np.ndarray) -> tuple[float, flo
 def point_at(shape: np.ndarray, s: np.ndarray, pos: float, lat: float = 0.0) -> np.ndarray:
     """World point at arc length ``pos`` with lateral offset ``lat`` (+ left) -> ``(2,)``;
     also the lane heading there (rad) as a third element."""
-    pos = float(np.clip(pos, 0.0, s[-1]))
-    k = int(np.clip(np.searchsorted(s, pos, side="right") - 1, 0, len(s) - 2))
+    pos = float(min(max(pos, 0.0), s[-1]))  # np.clip
+    k = min(max(int(np.searchsorted(s, pos, side="right")) - 1, 0), len(s) - 2)
     a, b = shape[k], shape[k + 1]
     L = float(s[k + 1] - s[k]) or 1e-9
     t = (pos - s[k]) / L

@@ -34,6 +34,7 @@ class RoutePath:
         self.edge_spans: list[tuple[str, int, float, float]] = []
         self.junction_spans: list[tuple[str, str, float, float]] = []
         self._last_s = last_s
+        self._seg, self._seg_of = np.zeros((0, 4)), None  # xy's segments (project)
         self.extend(edges)
 
     def extend(self, edges: list[str]) -> None:
@@ -112,7 +113,9 @@ class RoutePath:
         lo, hi = max(int(lo), 0), min(int(hi), len(self.s))
         if hi - lo < 2:
             lo, hi = 0, len(self.s)
-        s_loc, lat = project(self.xy[lo:hi], self.s[lo:hi], p)
+        if self._seg_of is not self.xy:  # xy is replaced by extend
+            self._seg, self._seg_of = np.hstack([self.xy[:-1], self.xy[1:]]), self.xy
+        s_loc, lat = project(self.xy[lo:hi], self.s[lo:hi], p, self._seg[lo:hi - 1])
         self._last_s = s_loc
         return s_loc, lat
 

@@ -122,3 +122,32 @@ def test_agents_kept_same_as_all():
     assert n_full == n_kept == len(full) == 39 and len(kept) == 16
     assert kept == full[:16]
     assert any(a.kind == KIND_VEHICLE and (a.vx, a.vy) != (0.0, 0.0) for a in kept)
+
+
+def _point_at_ref(shape, s, pos, lat=0.0):
+    """``point_at`` as it was (np.clip on scalars)."""
+    import math
+
+    pos = float(np.clip(pos, 0.0, s[-1]))
+    k = int(np.clip(np.searchsorted(s, pos, side="right") - 1, 0, len(s) - 2))
+    a, b = shape[k], shape[k + 1]
+    L = float(s[k + 1] - s[k]) or 1e-9
+    t = (pos - s[k]) / L
+    h = math.atan2(b[1] - a[1], b[0] - a[0])
+    base = a + t * (b - a)
+    return np.array([base[0] - lat * math.sin(h), base[1] + lat * math.cos(h), h])
+
+
+@pytest.mark.parametrize("n_points", [2, 5])
+def test_point_at_and_project_with_segments_same_as_before(n_points):
+    from lexsumo.sumo.polyline import point_at
+
+    rng = np.random.default_rng(10 + n_points)
+    shape = np.cumsum(rng.normal(size=(n_points, 2)) * 10.0, axis=0)
+    s = _arc(shape)
+    seg = np.hstack([shape[:-1], shape[1:]])
+    for p in rng.normal(size=(200, 2)) * 30.0:
+        assert project(shape, s, p, seg) == _project_ref(shape, s, p)
+    for pos in [*rng.uniform(-5.0, s[-1] + 5.0, 200), 0.0, float(s[-1]), float(s[1])]:
+        lat = float(rng.normal())
+        assert np.array_equal(point_at(shape, s, pos, lat), _point_at_ref(shape, s, pos, lat))
