@@ -57,6 +57,7 @@ from lexsumo.driving.starts import build_starts
 
 _EGO_KEYS = {"ego_length": "length", "ego_width": "width", "ego_mass": "mass"}
 _FINITE_MAX = 1e12  # violations reported for a non-finite evaluation
+MOTION_BATCH = 32  # evaluate_motions pads its batch to a multiple of this (one compile)
 
 
 @dataclass
@@ -183,6 +184,8 @@ class Planner:
         # evaluate_motion on a new scene: the lane window and the rules in one jitted call
         self._eval_motion = jax.jit(lambda st, tm, scene: self._eval(
             st, tm, self._local_traced(scene)))
+        self._eval_motions = jax.jit(jax.vmap(lambda st, tm, scene: self._eval(
+            st, tm, self._local_traced(scene))))
         self._prev_u: np.ndarray | None = None
         # (scene, its lane-windowed local scene or None): the last scene validated, by
         # identity (held, so its id is not reused); Scenes are immutable NamedTuples
@@ -318,6 +321,31 @@ class Planner:
             st, times = st[1:], times[1:]
         v = self._eval_motion(st, times, scene) if local is None else self._eval(st, times, local)
         return self._violations_dict(np.asarray(v))
+
+    def evaluate_motions(self, scenes: list[Scene], states: Any, dts: Any
+                         ) -> list[dict[str, float]]:
+        """:meth:`evaluate_motion` of motions ``states (B, K, 4)`` sampled every ``dts (B,)``
+        s on ``scenes`` (B of them), in one vmapped jitted call: the same values (the
+        batch padded to a multiple of ``MOTION_BATCH`` with the last motion, one compile)."""
+        for sc in scenes:
+            if self._seen is None or self._seen[0] is not sc:
+                self._check_scene(sc)
+        st, dts = np.asarray(states, dtype=np.float64), np.asarray(dts, dtype=np.float64)
+        n = len(scenes)
+        if st.ndim != 3 or st.shape[0] != n or st.shape[1] < 1 or st.shape[2] != 4:
+            raise ValueError(f"states: expected shape ({n}, K, 4) with K >= 1, got {st.shape}")
+        if dts.shape != (n,) or not (np.isfinite(dts).all() and (dts > 0).all()):
+            raise ValueError(f"dts: expected {n} steps > 0 s, got {dts}")
+        k = st.shape[1]
+        pad = -n % MOTION_BATCH
+        scenes = [*scenes, *[scenes[-1]] * pad]
+        st, dts = np.concatenate([st, st[-1:].repeat(pad, 0)]), np.append(dts, [dts[-1]] * pad)
+        times = np.arange(k, dtype=np.float64)[None] * dts[:, None]
+        if k > 1:
+            st, times = st[:, 1:], times[:, 1:]
+        batch = Scene(*[np.stack(f) for f in zip(*scenes, strict=True)])
+        v = np.asarray(self._eval_motions(st, times, batch))
+        return [self._violations_dict(r) for r in v[:n]]
 
     def _evaluate_motion_host(self, scene: Scene, states: Any, dt: float) -> dict[str, float]:
         """The reference :meth:`evaluate_motion` (validate, numpy lane window, jitted rules

@@ -43,6 +43,7 @@ if TYPE_CHECKING:
     from lexsumo.driving.planner import PlannerConfig
 
 _PLANNERS: dict[str, Any] = {}
+DRAIN_EVERY = 256  # records kept before their rows are read (a multiple of EVAL_BATCH)
 
 
 def get_planner(config: PlannerConfig) -> Any:
@@ -77,11 +78,25 @@ class _Outcome:
     error: str | None = None
     ctrl: Any = None
     vtype: dict[str, str] | None = None  # the ego's vType, read at takeover
+    queue: list[tuple[Any, float]] = field(default_factory=list)  # records not yet read
 
     def fail(self, reason: str, error: str) -> None:
         self.end_reason, self.status, self.error = reason, STATUS_FAILED, error
 
     def add(self, rec: Any, sumo_ms: float) -> None:
+        """Keep ``rec``; its row is read by :meth:`drain` (the ``sumo`` method's records
+        get their rules in batches: reading each at once would evaluate them one by one)."""
+        self.queue.append((rec, sumo_ms))
+        if len(self.queue) >= DRAIN_EVERY:
+            self.drain()
+
+    def drain(self) -> None:
+        """The queued records' rows and timings, in order."""
+        queue, self.queue = self.queue, []
+        for rec, sumo_ms in queue:
+            self._add(rec, sumo_ms)
+
+    def _add(self, rec: Any, sumo_ms: float) -> None:
         row, perceive_ms, actuate_ms, planned = _unpack(rec)
         self.rows.append(row)
         self.timings["sumo_ms"].append(sumo_ms)
@@ -298,6 +313,7 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
         if res.ctrl is not None:
             res.ctrl.close(flush=False)  # session.close() takes the flushing step
         session.close()
+        res.drain()
         if not bad_input:
             write_steps(out / "steps.parquet", res.rows, rule_names)
     ctrl = res.ctrl

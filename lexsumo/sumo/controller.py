@@ -225,6 +225,8 @@ class EgoController:
         motion = np.zeros((k + 1, 4))
         motion[:, 3] = self.state.v
         self.planner.evaluate_motion(per.scene, motion, self.dt / k)
+        if self.observe and hasattr(self.planner, "evaluate_motions"):  # the batched call
+            self.planner.evaluate_motions([per.scene], motion[None], [self.dt])
         self.compile_s = time.perf_counter() - t0
 
     def _walls(self, st: EgoState) -> list[dict]:
@@ -392,5 +394,6 @@ class EgoController:
         if a commanded pose is still pending. Call it before closing libsumo: libsumo
         1.28 keeps a pending ``moveToXY`` across ``close`` and the next simulation in the
         process then crashes (segfault) once another vehicle exists."""
+        self._observer.batch.flush()  # the observed steps' rules (sumo method)
         self.link.release(self.radius, self.active, flush)
         self.finished = True

@@ -3,6 +3,12 @@
 The rules are evaluated on the motion reconstructed from two successive SUMO poses
 (the step from ``t_prev`` to ``t`` is reported at ``t``, for the pose at ``t_prev``), so
 the baseline's records are directly comparable with the planners'.
+
+The rules of the observed steps are evaluated in batches (:class:`MotionBatch`): a
+step's record (:class:`DeferredRecord`) gets its ``rank`` and ``violations`` when the
+batch is full, when the controller closes, or at the first read of either, whichever
+comes first; the values are those of one ``evaluate_motion`` per step. One vmapped call
+for ``EVAL_BATCH`` steps costs less than a tenth of as many single calls.
 """
 
 from __future__ import annotations
@@ -22,6 +28,8 @@ from lexsumo.schema import StepRecord, StepTiming
 from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.perceive import Perceived
 
+EVAL_BATCH = 32  # observed steps evaluated in one call (lexsumo.driving.planner.MOTION_BATCH)
+
 
 @dataclass(frozen=True)
 class Sample:
@@ -36,22 +44,80 @@ class Sample:
 
 @dataclass(frozen=True)
 class ObservedStep:
-    """SUMO's step from ``start`` on: accel m/s², steer rad (bicycle estimate), rules."""
+    """SUMO's step from ``start`` on: accel m/s², steer rad (bicycle estimate), the
+    local-frame motion ``(2, 4)`` sampled ``dt`` s apart (its rules: :class:`MotionBatch`)."""
 
     start: Sample
     accel: float
     steer: float
-    violations: dict[str, float]
-    rank: int
+    motion: np.ndarray
+    dt: float
+
+
+class DeferredRecord(StepRecord):
+    """A :class:`StepRecord` whose ``rank`` and ``violations`` are filled in by its
+    :class:`MotionBatch`; reading either evaluates the batch first."""
+
+    _batch: MotionBatch | None = None  # set while queued
+
+    def __getattribute__(self, name: str) -> Any:
+        if name in _DEFERRED:
+            batch = object.__getattribute__(self, "_batch")
+            if batch is not None:
+                batch.flush()
+        return object.__getattribute__(self, name)
+
+
+_DEFERRED = frozenset({"rank", "violations", "row"})
+
+
+class MotionBatch:
+    """Observed steps waiting for their rules: one ``planner.evaluate_motions`` call per
+    ``size`` steps (a planner without it, or a partial batch: ``evaluate_motion`` per
+    step). Each Scene is validated when its step is added."""
+
+    def __init__(self, planner: PlannerLike, rule_names: tuple[str, ...], size: int) -> None:
+        self.planner, self.rule_names = planner, rule_names
+        self.size = size if hasattr(planner, "evaluate_motions") else 1
+        self._items: list[tuple[DeferredRecord, Any, np.ndarray, float]] = []
+
+    def add(self, rec: DeferredRecord, scene: Any, motion: np.ndarray, dt: float) -> None:
+        """Queue ``rec``'s step (``motion (K, 4)`` every ``dt`` s on ``scene``)."""
+        check = getattr(self.planner, "_check_scene", None)
+        if check is not None:
+            check(scene)  # a bad Scene raises now, in the step that perceived it
+        object.__setattr__(rec, "_batch", self)
+        self._items.append((rec, scene, motion, dt))
+        if len(self._items) >= self.size:
+            self.flush()
+
+    def flush(self) -> None:
+        """Evaluate every queued step and fill in its record."""
+        items, self._items = self._items, []
+        if not items:
+            return
+        pl = self.planner
+        if len(items) == self.size > 1:
+            viols = pl.evaluate_motions([it[1] for it in items],  # type: ignore[attr-defined]
+                                        np.stack([it[2] for it in items]),
+                                        [it[3] for it in items])
+        else:
+            viols = [pl.evaluate_motion(sc, m, dt) for _, sc, m, dt in items]
+        for (rec, *_), v in zip(items, viols, strict=True):
+            object.__setattr__(rec, "violations", {n: float(v[n]) for n in self.rule_names})
+            object.__setattr__(rec, "rank", int(pl.rank(v)))
+            object.__setattr__(rec, "_batch", None)
 
 
 class Observer:
     """Turns successive :class:`Sample`s into :class:`ObservedStep`s (``prev`` is the last)."""
 
-    def __init__(self, planner: PlannerLike, params: VehicleParams) -> None:
+    def __init__(self, planner: PlannerLike, params: VehicleParams,
+                 batch: int = EVAL_BATCH) -> None:
         self.planner = planner
         self.params = params
         self.prev: Sample | None = None
+        self.batch = MotionBatch(planner, tuple(planner.rule_names), batch)
 
     def step_to(self, t: float, st: EgoState) -> ObservedStep | None:
         """The step from the previous sample to pose ``st`` at ``t`` s (None at the first)."""
@@ -63,9 +129,8 @@ class Observer:
         dyaw = math.remainder(st.yaw - pst.yaw, 2 * math.pi)
         motion = np.array([[0.0, 0.0, 0.0, pst.v], [loc[0], loc[1], dyaw, st.v]])
         dt = max(t - p.t, 1e-9)
-        viol = self.planner.evaluate_motion(p.per.scene, motion, dt)
         return ObservedStep(p, (st.v - pst.v) / dt, self.steer_estimate(pst.v, dyaw / dt),
-                            viol, int(self.planner.rank(viol)))
+                            motion, dt)
 
     def steer_estimate(self, v: float, yaw_rate: float) -> float:
         """Steering angle rad the bicycle model needs for ``yaw_rate`` rad/s at ``v`` m/s."""
@@ -78,17 +143,18 @@ class Observer:
 
 def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: float,
                 steer: float, rank: int, per: Perceived, collision: bool,
-                sumo_collision: bool, viol: dict[str, float], *, plan_ms: float = 0.0,
+                sumo_collision: bool, viol: dict[str, float] | None, *, plan_ms: float = 0.0,
                 fallback: bool = False, planned: bool = False,
                 timing: StepTiming | None = None,
-                size: tuple[float, float] = (0.0, 0.0)) -> StepRecord:
+                size: tuple[float, float] = (0.0, 0.0), cls: type = StepRecord) -> StepRecord:
     """The one StepRecord builder: state ``st`` at ``t`` s, the executed input, the
-    violations of ``rule_names``; ``size`` the ego's (length, width) m for the TTC."""
-    return StepRecord(
+    violations of ``rule_names``; ``size`` the ego's (length, width) m for the TTC;
+    ``cls`` :class:`DeferredRecord` for a record whose rules its batch fills in."""
+    return cls(
         time=t, x=st.x, y=st.y, heading=st.yaw, speed=st.v, accel=float(accel),
         steer=float(steer), rank=int(rank), plan_ms=plan_ms, n_agents=int(per.n_agents),
         collision=bool(collision),
-        violations={name: float(viol[name]) for name in rule_names},
+        violations={} if viol is None else {name: float(viol[name]) for name in rule_names},
         fallback=bool(fallback), sumo_collision=bool(sumo_collision),
         route_s=float(per.route_s), lat=float(per.route_lat), planned=planned,
         ttc_s=ttc(per.scene, *size), timing=timing or StepTiming())
@@ -104,9 +170,10 @@ def observe_step(ctrl: Any, t: float) -> StepRecord | None:
     rec = None
     if obs is not None:
         s = obs.start
-        rec = ctrl._record(s.t, s.state, obs.accel, obs.steer, obs.rank, s.per, s.collision,
-                           s.collision, obs.violations,
-                           timing=StepTiming(perceive_ms=s.perceive_ms))
+        rec = ctrl._record(s.t, s.state, obs.accel, obs.steer, -1, s.per, s.collision,
+                           s.collision, None, timing=StepTiming(perceive_ms=s.perceive_ms),
+                           cls=DeferredRecord)
+        obs_.batch.add(rec, s.per.scene, obs.motion, obs.dt)
     if st is None:
         ctrl.finished, ctrl.end_reason = True, "arrived"
         return rec

@@ -3,7 +3,9 @@
 Used by ``lexsumo bench sim`` (the overhead ratio); here because only ``lexsumo/sumo/``
 talks to SUMO. Both loops make the same subscriptions (the ego's variables and the
 vehicle / person context within the radius, :func:`subscription_vars`), read them every
-step and count the vehicles in the network (``vehicle.getIDCount``) every step.
+step and count the vehicles in the network (``vehicle.getIDCount``) every step. The
+lexsumo loop's time includes every observed step's row (``StepRecord.row()``, its rules
+evaluated in batches, the last partial batch included).
 """
 
 from __future__ import annotations
@@ -89,7 +91,7 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
             ctrl.step()  # takeover (network parse, subscriptions, compile): not timed
         else:
             _subscribe_plain(sumo, ego)
-        counts, sim = [], 0.0
+        counts, sim, recs = [], 0.0, []
         clock = time.perf_counter
         t0 = clock()
         for _ in range(steps):
@@ -101,7 +103,11 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
                 sumo.vehicle.getSubscriptionResults(ego)
                 sumo.vehicle.getContextSubscriptionResults(ego)
             elif not ctrl.finished:
-                ctrl.step()
+                recs.append(ctrl.step())
+        if ctrl is not None:  # every record's row, the last batch's rules included
+            ctrl._observer.batch.flush()
+            rows = [r.row() for r in recs if r is not None]
+            assert len(rows) >= steps - 1
         ms = (clock() - t0) * 1e3 / steps
         if ctrl is not None:
             ctrl.close()

@@ -42,9 +42,8 @@ from lexsumo.sumo import lanes as lanegraph
 from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
 from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
 from lexsumo.sumo.network import NetworkGeometry
-from lexsumo.sumo.polyline import run_out
 from lexsumo.sumo.route import RoutePath
-from lexsumo.sumo.windows import lane_windows, pad_lanes
+from lexsumo.sumo.windows import extended_lanes, lane_windows, meets
 
 __all__ = ["Agent", "Perceived", "Perception", "person_vars", "vehicle_vars"]
 
@@ -109,13 +108,6 @@ class Perceived:
     route_s: float  # m, ego's arc length along the route centreline
     route_lat: float  # m, ego's lateral offset from it (+ left)
     lane_ids: list[str] = field(default_factory=list)
-
-
-def _meets(p: np.ndarray, others: np.ndarray, tol: float = 0.1) -> np.ndarray:
-    """Whether each point ``p (m, 2)`` is within ``tol`` m (per axis) of one of ``others
-    (n, 2)`` -> ``(m,)`` bool."""
-    d = np.abs(p[:, None, :] - others[None, :, :]) < tol
-    return (d[..., 0] & d[..., 1]).any(axis=1)
 
 
 class Perception:
@@ -224,8 +216,8 @@ class Perception:
             # joints with the next / previous Scene lane run on straight JOINT_RUN m
             starts = np.array([ln.shape[0] for ln in rows])
             ends = np.array([ln.shape[-1] for ln in rows])
-            fwd_runs = np.where(_meets(ends, starts), JOINT_RUN, 0.0)
-            back_runs = np.where(_meets(starts, ends), JOINT_RUN, 0.0)
+            fwd_runs = np.where(meets(ends, starts), JOINT_RUN, 0.0)
+            back_runs = np.where(meets(starts, ends), JOINT_RUN, 0.0)
             last = self.route.edges[-1]  # the route ends here: a straight run-out
             key = tuple((int(idx[k]), fwd + LANE_BACK if ln.edge == last else float(f),
                          float(b)) for k, ln, f, b in zip(order, rows, fwd_runs, back_runs,
@@ -248,16 +240,13 @@ class Perception:
 
     def _padded(self, key: tuple[tuple[int, float, float], ...]
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The Scene lanes ``key`` = ((lane index, run-out ahead m, run-out behind m), ...)
-        extended (:func:`run_out`) and padded (:func:`pad_lanes`); cached, the lane set
-        changes far less often than the ego moves 2 m."""
+        """:func:`extended_lanes` of ``key``, cached: the lane set changes far less often
+        than the ego moves 2 m."""
         hit = self._pad_cache.get(key)
         if hit is None:
             if len(self._pad_cache) > 64:
                 self._pad_cache.clear()
-            ext = [run_out(self.net.lanes[i].shape, self.net.lanes[i].s, f, b)
-                   for i, f, b in key]
-            hit = self._pad_cache[key] = pad_lanes([e[0] for e in ext], [e[1] for e in ext])
+            hit = self._pad_cache[key] = extended_lanes(self.net.lanes, key)
         return hit
 
     # ----------------------------------------------------------------- agents

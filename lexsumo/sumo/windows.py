@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lexsumo.sumo.polyline import _point_seg_dist
+from lexsumo.sumo.polyline import _point_seg_dist, run_out
 
 
 def interp_rows(x: np.ndarray, xp: np.ndarray, fp: np.ndarray, n_xp: np.ndarray
@@ -61,6 +61,22 @@ def pad_lanes(shapes: list[np.ndarray], arcs: list[np.ndarray]
         xy[i, :len(a)], xy[i, len(a):] = sh, sh[-1]
         s[i, :len(a)] = a
     return xy, s, counts
+
+
+def extended_lanes(lanes: list, key: tuple[tuple[int, float, float], ...]
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``lanes[i]`` (``LaneGeom``) run on straight ``ahead`` m past its end and ``behind``
+    m before its start (:func:`run_out`) for each ``(i, ahead, behind)`` of ``key``,
+    padded (:func:`pad_lanes`)."""
+    ext = [run_out(lanes[i].shape, lanes[i].s, ahead, behind) for i, ahead, behind in key]
+    return pad_lanes([e[0] for e in ext], [e[1] for e in ext])
+
+
+def meets(p: np.ndarray, others: np.ndarray, tol: float = 0.1) -> np.ndarray:
+    """Whether each point ``p (m, 2)`` is within ``tol`` m (per axis) of one of ``others
+    (n, 2)`` -> ``(m,)`` bool (a lane's end at another's start: a joint)."""
+    d = np.abs(p[:, None, :] - others[None, :, :]) < tol
+    return (d[..., 0] & d[..., 1]).any(axis=1)
 
 
 def project_rows(xy: np.ndarray, s: np.ndarray, counts: np.ndarray, p: np.ndarray

@@ -11,10 +11,10 @@ import pytest
 
 from lexsumo.driving.scene import resample_polyline
 from lexsumo.sumo.network import load_network
-from lexsumo.sumo.perceive import LANE_AHEAD, LANE_BACK, _meets
+from lexsumo.sumo.perceive import LANE_AHEAD, LANE_BACK
 from lexsumo.sumo.polyline import crop_polyline, project, run_out
 from lexsumo.sumo.session import sumo_home
-from lexsumo.sumo.windows import interp_rows, lane_windows, pad_lanes
+from lexsumo.sumo.windows import interp_rows, lane_windows, meets, pad_lanes
 
 ROOT = Path(__file__).resolve().parents[2]
 GAME = sumo_home() / "tools" / "game"
@@ -73,4 +73,4 @@ def test_meets_same_as_per_point():
         others = pts[rng.permutation(len(pts))] + rng.choice([0.0, 0.05, 0.2], size=pts.shape)
         ref = [any(abs(p[0] - q[0]) < 0.1 and abs(p[1] - q[1]) < 0.1 for q in others)
                for p in pts]
-        assert _meets(pts, others).tolist() == ref
+        assert meets(pts, others).tolist() == ref
