@@ -137,37 +137,45 @@ _RANGES = {"ego_v": (0.0, SPEED_MAX), "goal_xy": (-COORD_MAX, COORD_MAX),
 _LANE_FIELDS = ("lane_xy", "lane_width", "lane_speed")
 _AGENT_FIELDS = ("agent_heading", "agent_length", "agent_width", "agent_mass", "agent_xy",
                  "agent_vel", "agent_kind")
-_BOUNDS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}  # field shapes -> (lo, hi) flat
+_FIELDS = (*_RANGES, "lane_mask", "agent_mask", "agent_kind")
+#: (shape, dtype) of each of _FIELDS -> the flat (lo, hi) bounds of the _RANGES fields
+_BOUNDS: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
 
-def _all_in_range(scene: Any) -> bool:
-    """Whether every entry of ``scene``, masked or not, passes :func:`check_scene`'s tests
-    (a sufficient condition, a few numpy calls; the bounds built once per shape)."""
-    try:
-        arr = [np.asarray(getattr(scene, f)) for f in _RANGES]
-        lm, am = np.asarray(scene.lane_mask), np.asarray(scene.agent_mask)
-        kind = np.asarray(scene.agent_kind)
-    except Exception:  # noqa: BLE001 - the full check names the field
-        return False
-    f = dict(zip(_RANGES, arr, strict=True), agent_kind=kind)
+def _layout_ok(f: dict[str, np.ndarray]) -> bool:
+    """Whether the arrays ``f`` (field -> array) have the dtypes and consistent shapes
+    :func:`_all_in_range`'s flat test assumes."""
+    lm, am = f["lane_mask"], f["agent_mask"]
 
     def rows(names: tuple[str, ...]) -> set[int]:
         return {f[n].shape[0] if f[n].ndim else -1 for n in names}
 
-    if (any(a.dtype != np.float64 for a in arr) or lm.dtype != bool or am.dtype != bool
-            or f["ego_v"].shape != () or f["goal_xy"].shape != (2,) or lm.ndim != 1
-            or am.ndim != 1 or f["agent_vel"].shape != (len(am), 2)
-            or rows(_LANE_FIELDS) != {len(lm)} or rows(_AGENT_FIELDS) != {len(am)}):
+    return not (any(f[n].dtype != np.float64 for n in _RANGES) or lm.dtype != bool
+                or am.dtype != bool or f["ego_v"].shape != () or f["goal_xy"].shape != (2,)
+                or lm.ndim != 1 or am.ndim != 1 or f["agent_vel"].shape != (len(am), 2)
+                or rows(_LANE_FIELDS) != {len(lm)} or rows(_AGENT_FIELDS) != {len(am)})
+
+
+def _all_in_range(scene: Any) -> bool:
+    """Whether every entry of ``scene``, masked or not, passes :func:`check_scene`'s tests
+    (a sufficient condition, a few numpy calls; layout and bounds checked / built once
+    per field shapes and dtypes)."""
+    try:
+        arr = [np.asarray(getattr(scene, n)) for n in _FIELDS]
+    except Exception:  # noqa: BLE001 - the full check names the field
         return False
-    del f["agent_kind"]
-    key = tuple(a.shape for a in arr)
+    key = tuple((a.shape, a.dtype.str) for a in arr)
     b = _BOUNDS.get(key)
     if b is None:
-        lo = np.concatenate([np.full(a.size, _RANGES[n][0]) for n, a in f.items()])
-        hi = np.concatenate([np.full(a.size, _RANGES[n][1]) for n, a in f.items()])
+        f = dict(zip(_FIELDS, arr, strict=True))
+        if not _layout_ok(f):
+            return False
+        lo = np.concatenate([np.full(f[n].size, _RANGES[n][0]) for n in _RANGES])
+        hi = np.concatenate([np.full(f[n].size, _RANGES[n][1]) for n in _RANGES])
         b = _BOUNDS[key] = (lo, hi)
-    flat = np.concatenate([a.ravel() for a in arr])
-    vel = f["agent_vel"]
+    n = len(_RANGES)
+    flat = np.concatenate([a.ravel() for a in arr[:n]])
+    vel, kind = arr[_FIELDS.index("agent_vel")], arr[n + 2]
     return bool(((flat >= b[0]) & (flat <= b[1])).all()
                 and (np.hypot(vel[:, 0], vel[:, 1]) <= SPEED_MAX).all()
                 and ((kind == 0) | (kind == 1)).all())

@@ -77,7 +77,9 @@ def _subscribe_plain(sumo: Any, ego: str) -> None:
 def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dict[str, Any]:
     """One loop of ``steps`` SUMO steps from ``case.begin``: plain libsumo reading the
     subscriptions, or ``EgoController(method="sumo")`` on the same ego. ``ms_per_step``
-    (whole loop), ``sumo_ms`` (``simulationStep`` alone), vehicles mean / min."""
+    (whole loop, wall), ``cpu_ms_per_step`` (the process's CPU time: less sensitive to
+    other loads on a shared machine), ``sumo_ms`` (``simulationStep`` alone), vehicles
+    mean / min."""
     sumo = _start_game(case, tmp)
     try:
         while sumo.simulation.getTime() < case.begin - 1e-9:
@@ -93,7 +95,7 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
             _subscribe_plain(sumo, ego)
         counts, sim, recs = [], 0.0, []
         clock = time.perf_counter
-        t0 = clock()
+        t0, c0 = clock(), time.process_time()
         for _ in range(steps):
             ts = clock()
             sumo.simulationStep()
@@ -109,10 +111,12 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
             rows = [r.row() for r in recs if r is not None]
             assert len(rows) >= steps - 1
         ms = (clock() - t0) * 1e3 / steps
+        cpu = (time.process_time() - c0) * 1e3 / steps
         if ctrl is not None:
             ctrl.close()
         return {"ego": ego, "vehicles_mean": statistics.fmean(counts),
-                "vehicles_min": min(counts), "ms_per_step": ms, "sumo_ms": sim * 1e3 / steps}
+                "vehicles_min": min(counts), "ms_per_step": ms, "cpu_ms_per_step": cpu,
+                "sumo_ms": sim * 1e3 / steps}
     finally:
         sumo.close()
 
@@ -130,11 +134,14 @@ def compare(case: OverheadCase, tmp: Path, reps: int = 3, quick: bool = False
         return statistics.median(r[key] for r in runs[lex])
 
     plain, lex = med(False, "ms_per_step"), med(True, "ms_per_step")
+    plain_cpu, lex_cpu = med(False, "cpu_ms_per_step"), med(True, "cpu_ms_per_step")
     return {"case": case.label, "config": case.cfg, "scale": case.scale, "begin": case.begin,
             "steps": steps, "reps": reps, "ego": runs[True][0]["ego"],
             "vehicles_mean": runs[True][0]["vehicles_mean"],
             "vehicles_min": runs[True][0]["vehicles_min"],
             "plain_ms": plain, "lexsumo_ms": lex, "ratio": lex / max(plain, 1e-9),
             "plain_sumo_ms": med(False, "sumo_ms"), "lexsumo_sumo_ms": med(True, "sumo_ms"),
+            "plain_cpu_ms": plain_cpu, "lexsumo_cpu_ms": lex_cpu,
+            "cpu_ratio": lex_cpu / max(plain_cpu, 1e-9),
             "all_ratios": [b["ms_per_step"] / max(a["ms_per_step"], 1e-9)
                            for a, b in zip(runs[False], runs[True], strict=True)]}
