@@ -15,7 +15,7 @@ and the SUMO layer (``sumo/perceive``): the SUMO layer builds Scenes with
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -194,11 +194,18 @@ def traffic_fields(agents: list[dict], stops: list[dict], zones: list[dict]) -> 
     return out
 
 
+def _rotate(c: Any, s: Any, d: np.ndarray) -> np.ndarray:
+    """``(c·d_x + s·d_y, −s·d_x + c·d_y)`` of ``d (..., 2)`` (filled in place of a stack)."""
+    out = np.empty(d.shape[:-1] + (2,), dtype=np.float64)
+    out[..., 0] = c * d[..., 0] + s * d[..., 1]
+    out[..., 1] = -s * d[..., 0] + c * d[..., 1]
+    return out
+
+
 def world_to_local(ego: EgoState, xy: np.ndarray) -> np.ndarray:
     """World points (..., 2) -> ego-local points (..., 2)."""
     c, s = np.cos(ego.yaw), np.sin(ego.yaw)
-    d = np.asarray(xy, dtype=np.float64) - np.array([ego.x, ego.y])
-    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+    return _rotate(c, s, np.asarray(xy, dtype=np.float64) - np.array([ego.x, ego.y]))
 
 
 def local_to_world(ego: EgoState, xy: np.ndarray) -> np.ndarray:
@@ -213,5 +220,4 @@ def local_to_world(ego: EgoState, xy: np.ndarray) -> np.ndarray:
 def vec_world_to_local(ego: EgoState, v: np.ndarray) -> np.ndarray:
     """Rotate world vectors (..., 2) (e.g. velocities) into the ego frame."""
     c, s = np.cos(ego.yaw), np.sin(ego.yaw)
-    v = np.asarray(v, dtype=np.float64)
-    return np.stack([c * v[..., 0] + s * v[..., 1], -s * v[..., 0] + c * v[..., 1]], axis=-1)
+    return _rotate(c, s, np.asarray(v, dtype=np.float64))

@@ -95,10 +95,10 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     if s1 <= sl[-1]:  # both on the lane: one interpolation per axis (same values)
         q = np.array([s0, s1])
         xs, ys = np.interp(q, sl, shape[:, 0]), np.interp(q, sl, shape[:, 1])
-        chord = np.array([xs[1] - xs[0], ys[1] - ys[0]])
+        cx, cy = xs[1] - xs[0], ys[1] - ys[0]
     else:
-        chord = at(s1) - at(s0)
-    n = float(np.hypot(*chord))
+        cx, cy = at(s1) - at(s0)
+    n = float(np.hypot(cx, cy))
     if n < 1e-6:
         return heading_vel
-    return speed * chord[0] / n, speed * chord[1] / n
+    return speed * cx / n, speed * cy / n

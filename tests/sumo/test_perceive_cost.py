@@ -151,3 +151,21 @@ def test_point_at_and_project_with_segments_same_as_before(n_points):
     for pos in [*rng.uniform(-5.0, s[-1] + 5.0, 200), 0.0, float(s[-1]), float(s[1])]:
         lat = float(rng.normal())
         assert np.array_equal(point_at(shape, s, pos, lat), _point_at_ref(shape, s, pos, lat))
+
+
+def test_frame_changes_same_as_stacked():
+    """world_to_local / vec_world_to_local fill their output instead of np.stack: the
+    same values."""
+    from lexsumo.driving.scene import EgoState, vec_world_to_local, world_to_local
+
+    rng = np.random.default_rng(5)
+    for _ in range(300):
+        ego = EgoState(*(rng.normal(size=3) * [300.0, 300.0, 3.0]), 5.0)
+        c, s = np.cos(ego.yaw), np.sin(ego.yaw)
+        for shape in [(2,), (5, 2), (8, 24, 2)]:
+            v = rng.normal(size=shape) * 300.0
+            d = v - np.array([ego.x, ego.y])
+            ref = np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], -1)
+            rot = np.stack([c * v[..., 0] + s * v[..., 1], -s * v[..., 0] + c * v[..., 1]], -1)
+            assert np.array_equal(world_to_local(ego, v), ref)
+            assert np.array_equal(vec_world_to_local(ego, v), rot)
