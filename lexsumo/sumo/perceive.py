@@ -39,7 +39,7 @@ from lexsumo.driving.scene import (
     world_to_local,
 )
 from lexsumo.sumo import lanes as lanegraph
-from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
+from lexsumo.sumo.convert import yaw_from_angle
 from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.route import RoutePath
@@ -197,13 +197,14 @@ class Perception:
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         # junction-internal lanes off the route (turns of other approaches) overlap the
         # ego's path with turning speed limits and crowd out real lanes: leave them out
-        keep = [k for k in range(len(idx))
-                if idx[k] in self.ok_lanes or not self.net.lanes[idx[k]].internal]
+        ok, lanes = self.ok_lanes, self.net.lanes
+        keep = [k for k, i in enumerate(idx.tolist()) if i in ok or not lanes[i].internal]
         idx, dist = idx[keep], dist[keep]
-        # route lanes (incl. the junction's internal lanes) first, then by distance
-        order = sorted(range(len(idx)),
-                       key=lambda k: (idx[k] not in self.ok_lanes, round(dist[k], 1)))
-        order = order[:MAX_LANES]
+        # route lanes (incl. the junction's internal lanes) first, then by distance (to
+        # 0.1 m: np.round, as round() of a numpy float)
+        off = [i not in ok for i in idx.tolist()]
+        near = np.round(dist, 1).tolist()
+        order = sorted(range(len(idx)), key=lambda k: (off[k], near[k]))[:MAX_LANES]
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
@@ -258,23 +259,24 @@ class Perception:
         only."""
         res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         tc = self._tc
+        k_pos, k_class = tc.VAR_POSITION, tc.VAR_VEHICLECLASS
         out: list[Agent] = []
         lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
         seen: dict[str, tuple[float, float, float]] = {}
         for aid, r in res.items():
-            if aid == self.ego_id or tc.VAR_POSITION not in r:
+            if aid == self.ego_id or k_pos not in r:
                 continue
-            px, py = r[tc.VAR_POSITION][:2]
+            px, py = r[k_pos][:2]
             yaw = yaw_from_angle(r[tc.VAR_ANGLE])
             c, s = math.cos(yaw), math.sin(yaw)
             speed = r[tc.VAR_SPEED]
             lane_id = r.get(tc.VAR_LANE_ID, "")
-            if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
+            if k_class in r:  # a vehicle: front bumper -> centre (convert.centre_from_front)
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
-                x, y = centre_from_front(px, py, yaw, length)
+                x, y = px - 0.5 * length * c, py - 0.5 * length * s
                 vx, vy = speed * c, speed * s
                 lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
-                mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
+                mass = MASS_BY_VCLASS.get(r[k_class], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
                 if r.get(tc.VAR_VEHICLE, ""):

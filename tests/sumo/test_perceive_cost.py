@@ -169,3 +169,10 @@ def test_frame_changes_same_as_stacked():
             rot = np.stack([c * v[..., 0] + s * v[..., 1], -s * v[..., 0] + c * v[..., 1]], -1)
             assert np.array_equal(world_to_local(ego, v), ref)
             assert np.array_equal(vec_world_to_local(ego, v), rot)
+
+
+def test_lane_order_rounding_same_as_round_of_numpy_floats():
+    """_lanes_world sorts by np.round(dist, 1) (one call) instead of round(dist[k], 1)."""
+    rng = np.random.default_rng(6)
+    d = np.concatenate([rng.uniform(0, 60, 20000), np.arange(0, 60, 0.05)])
+    assert np.round(d, 1).tolist() == [float(round(v, 1)) for v in d]
