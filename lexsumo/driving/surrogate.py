@@ -23,19 +23,15 @@ __all__ = ["ttc"]
 def ttc(scene: Scene, length: float, width: float) -> float:
     """Time to collision s of the ego (``length`` x ``width`` m) in ``scene`` (module doc)."""
     mask = np.asarray(scene.agent_mask, bool)
-    if not mask.any():
-        return math.inf
-    xy = np.asarray(scene.agent_xy, np.float64)[mask]
-    vx = np.asarray(scene.agent_vel, np.float64)[mask, 0]
-    half_l = 0.5 * (length + np.asarray(scene.agent_length, np.float64)[mask])
-    half_w = 0.5 * (width + np.asarray(scene.agent_width, np.float64)[mask])
-    ahead = (xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) < half_w)
+    xy = np.asarray(scene.agent_xy, np.float64)
+    half_w = 0.5 * (width + np.asarray(scene.agent_width, np.float64))
+    ahead = mask & (xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) < half_w)
     if not ahead.any():
         return math.inf
-    gap = xy[ahead, 0] - half_l[ahead]
+    gap = xy[ahead, 0] - 0.5 * (length + np.asarray(scene.agent_length, np.float64)[ahead])
     if (gap <= 0.0).any():
         return 0.0
-    closing = float(np.asarray(scene.ego_v)) - vx[ahead]
+    closing = float(np.asarray(scene.ego_v)) - np.asarray(scene.agent_vel, np.float64)[ahead, 0]
     with np.errstate(divide="ignore"):
         t = np.where(closing > 1e-9, gap / np.maximum(closing, 1e-12), np.inf)
     return float(t.min())

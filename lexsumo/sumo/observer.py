@@ -137,7 +137,7 @@ class Observer:
         if v < 0.1:
             return 0.0
         p = self.params
-        sb = float(np.clip(yaw_rate * p.l_r / v, -0.99, 0.99))
+        sb = float(min(max(yaw_rate * p.l_r / v, -0.99), 0.99))  # np.clip, NaN kept
         return math.atan(math.tan(math.asin(sb)) * (p.l_f + p.l_r) / p.l_r)
 
 
