@@ -322,12 +322,13 @@ class Planner:
         v = self._eval_motion(st, times, scene) if local is None else self._eval(st, times, local)
         return self._violations_dict(np.asarray(v))
 
-    def evaluate_motions(self, scenes: list[Scene], states: Any, dts: Any
-                         ) -> list[dict[str, float]]:
+    def evaluate_motions(self, scenes: list[Scene], states: Any, dts: Any, *,
+                         checked: bool = False) -> list[dict[str, float]]:
         """:meth:`evaluate_motion` of motions ``states (B, K, 4)`` sampled every ``dts (B,)``
         s on ``scenes`` (B of them), in one vmapped jitted call: the same values (the
-        batch padded to a multiple of ``MOTION_BATCH`` with the last motion, one compile)."""
-        for sc in scenes:
+        batch padded to a multiple of ``MOTION_BATCH`` with the last motion, one compile).
+        ``checked``: the scenes already passed ``_check_scene``."""
+        for sc in () if checked else scenes:
             if self._seen is None or self._seen[0] is not sc:
                 self._check_scene(sc)
         st, dts = np.asarray(states, dtype=np.float64), np.asarray(dts, dtype=np.float64)

@@ -79,13 +79,13 @@ class MotionBatch:
     def __init__(self, planner: PlannerLike, rule_names: tuple[str, ...], size: int) -> None:
         self.planner, self.rule_names = planner, rule_names
         self.size = size if hasattr(planner, "evaluate_motions") else 1
+        self._checks = hasattr(planner, "_check_scene")  # lexsumo's Planner
         self._items: list[tuple[DeferredRecord, Any, np.ndarray, float]] = []
 
     def add(self, rec: DeferredRecord, scene: Any, motion: np.ndarray, dt: float) -> None:
         """Queue ``rec``'s step (``motion (K, 4)`` every ``dt`` s on ``scene``)."""
-        check = getattr(self.planner, "_check_scene", None)
-        if check is not None:
-            check(scene)  # a bad Scene raises now, in the step that perceived it
+        if self._checks:  # a bad Scene raises now, in the step that perceived it
+            self.planner._check_scene(scene)  # type: ignore[attr-defined]
         object.__setattr__(rec, "_batch", self)
         self._items.append((rec, scene, motion, dt))
         if len(self._items) >= self.size:
@@ -100,7 +100,7 @@ class MotionBatch:
         if len(items) == self.size > 1:
             viols = pl.evaluate_motions([it[1] for it in items],  # type: ignore[attr-defined]
                                         np.stack([it[2] for it in items]),
-                                        [it[3] for it in items])
+                                        [it[3] for it in items], checked=self._checks)
         else:
             viols = [pl.evaluate_motion(sc, m, dt) for _, sc, m, dt in items]
         for (rec, *_), v in zip(items, viols, strict=True):
