@@ -36,18 +36,17 @@ from lexsumo.driving.scene import (
     MAX_LANES,
     EgoState,
     Scene,
-    resample_polyline,
     traffic_fields,
     vec_world_to_local,
     world_to_local,
 )
 from lexsumo.sumo import lanes as lanegraph
-from lexsumo.sumo.convert import centre_from_front, yaw_from_angle
+from lexsumo.sumo.convert import yaw_from_angle
 from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
 from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry
-from lexsumo.sumo.polyline import crop_polyline, project, run_out
 from lexsumo.sumo.route import RoutePath
+from lexsumo.sumo.windows import extended_lanes, lane_windows, meets
 
 __all__ = ["Agent", "Perceived", "Perception", "person_vars", "vehicle_vars"]
 
@@ -115,11 +114,6 @@ class Perceived:
     lane_ids: list[str] = field(default_factory=list)
 
 
-def _meets(p: np.ndarray, others: list[np.ndarray], tol: float = 0.1) -> bool:
-    """Whether point ``p (2,)`` is within ``tol`` m of one of ``others``."""
-    return any(abs(p[0] - q[0]) < tol and abs(p[1] - q[1]) < tol for q in others)
-
-
 class Perception:
     """Builds Scenes for one ego from a running SUMO (libsumo or traci module)."""
 
@@ -146,6 +140,7 @@ class Perception:
         self._foe_cache: dict = {}
         self._lane_cache_xy: np.ndarray | None = None
         self._lane_cache: list[dict] = []
+        self._pad_cache: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         self.lane_choice: SpeedGain | None = None  # the planner's speed-gain lane choice
         self._v = 0.0  # m/s, the ego's speed at the last perceive (lane window length)
@@ -220,13 +215,14 @@ class Perception:
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         # junction-internal lanes off the route (turns of other approaches) overlap the
         # ego's path with turning speed limits and crowd out real lanes: leave them out
-        keep = [k for k in range(len(idx))
-                if idx[k] in self.ok_lanes or not self.net.lanes[idx[k]].internal]
+        ok, lanes = self.ok_lanes, self.net.lanes
+        keep = [k for k, i in enumerate(idx.tolist()) if i in ok or not lanes[i].internal]
         idx, dist = idx[keep], dist[keep]
-        # route lanes (incl. the junction's internal lanes) first, then by distance
-        order = sorted(range(len(idx)),
-                       key=lambda k: (idx[k] not in self.ok_lanes, round(dist[k], 1)))
-        order = order[:MAX_LANES]
+        # route lanes (incl. the junction's internal lanes) first, then by distance (to
+        # 0.1 m: np.round, as round() of a numpy float)
+        off = [i not in ok for i in idx.tolist()]
+        near = np.round(dist, 1).tolist()
+        order = sorted(range(len(idx)), key=lambda k: (off[k], near[k]))[:MAX_LANES]
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
@@ -244,20 +240,19 @@ class Perception:
         # 40 m window capped the ego at 25 m/s)
         reach = self._v * self.horizon + self.ego_size[0] + 10.0
         back, fwd = LANE_BACK, min(max(LANE_AHEAD, reach), self.radius)
-        starts = [self.net.lanes[idx[k]].shape[0] for k in order]
-        ends = [self.net.lanes[idx[k]].shape[-1] for k in order]
-        for row, k in enumerate(order):
-            lane = self.net.lanes[idx[k]]
-            shape, arc = lane.shape, lane.s
+        rows = [self.net.lanes[idx[k]] for k in order]
+        if rows:
             # joints with the next / previous Scene lane run on straight JOINT_RUN m
-            fwd_run = JOINT_RUN if _meets(shape[-1], starts) else 0.0
-            if lane.edge == self.route.edges[-1]:  # the route ends here: a straight run-out
-                fwd_run = fwd + LANE_BACK
-            shape, arc = run_out(shape, arc, fwd_run,
-                                 JOINT_RUN if _meets(shape[0], ends) else 0.0)
-            s_c, _ = project(shape, arc, xy)
-            poly = crop_polyline(shape, arc, s_c - back, s_c + fwd)
-            c["xy"][row] = resample_polyline(poly, LANE_POINTS)
+            starts = np.array([ln.shape[0] for ln in rows])
+            ends = np.array([ln.shape[-1] for ln in rows])
+            fwd_runs = np.where(meets(ends, starts), JOINT_RUN, 0.0)
+            back_runs = np.where(meets(starts, ends), JOINT_RUN, 0.0)
+            last = self.route.edges[-1]  # the route ends here: a straight run-out
+            key = tuple((int(idx[k]), fwd + LANE_BACK if ln.edge == last else float(f),
+                         float(b)) for k, ln, f, b in zip(order, rows, fwd_runs, back_runs,
+                                                          strict=True))
+            c["xy"][:len(rows)] = lane_windows(*self._padded(key), xy, back, fwd, LANE_POINTS)
+        for row, (k, lane) in enumerate(zip(order, rows, strict=True)):
             # a junction's internal lanes lie inside its paved polygon (the Scene has no
             # junction shape): widened, so a turn's polyline kinks do not make every
             # motion from standstill leave the drivable area
@@ -277,6 +272,17 @@ class Perception:
         self._lane_cache_xy, self._lane_cache = xy.copy(), c
         return c
 
+    def _padded(self, key: tuple[tuple[int, float, float], ...]
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:func:`extended_lanes` of ``key``, cached: the lane set changes far less often
+        than the ego moves 2 m."""
+        hit = self._pad_cache.get(key)
+        if hit is None:
+            if len(self._pad_cache) > 64:
+                self._pad_cache.clear()
+            hit = self._pad_cache[key] = extended_lanes(self.net.lanes, key)
+        return hit
+
     # ----------------------------------------------------------------- agents
     def agents(self, ego: EgoState, t: float, keep: int | None = None
                ) -> tuple[list[Agent], int]:
@@ -286,25 +292,26 @@ class Perception:
         only."""
         res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         tc = self._tc
+        k_pos, k_class = tc.VAR_POSITION, tc.VAR_VEHICLECLASS
         out: list[Agent] = []
         lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
         occ = self._occ = []
         seen: dict[str, tuple[float, float, float]] = {}
         for aid, r in res.items():
-            if aid == self.ego_id or tc.VAR_POSITION not in r:
+            if aid == self.ego_id or k_pos not in r:
                 continue
-            px, py = r[tc.VAR_POSITION][:2]
+            px, py = r[k_pos][:2]
             yaw = yaw_from_angle(r[tc.VAR_ANGLE])
             c, s = math.cos(yaw), math.sin(yaw)
             speed = r[tc.VAR_SPEED]
             lane_id = r.get(tc.VAR_LANE_ID, "")
-            if tc.VAR_VEHICLECLASS in r:  # a vehicle: front bumper -> centre
+            if k_class in r:  # a vehicle: front bumper -> centre (convert.centre_from_front)
                 length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
-                x, y = centre_from_front(px, py, yaw, length)
+                x, y = px - 0.5 * length * c, py - 0.5 * length * s
                 vx, vy = speed * c, speed * s
                 lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
                 occ.append((lane_id, r.get(tc.VAR_LANEPOSITION, 0.0), speed, length))
-                mass = MASS_BY_VCLASS.get(r[tc.VAR_VEHICLECLASS], DEFAULT_MASS)
+                mass = MASS_BY_VCLASS.get(r[k_class], DEFAULT_MASS)
                 kind = KIND_VEHICLE
             else:  # a person: position is the body centre
                 if r.get(tc.VAR_VEHICLE, ""):

@@ -122,3 +122,57 @@ def test_agents_kept_same_as_all():
     assert n_full == n_kept == len(full) == 39 and len(kept) == 16
     assert kept == full[:16]
     assert any(a.kind == KIND_VEHICLE and (a.vx, a.vy) != (0.0, 0.0) for a in kept)
+
+
+def _point_at_ref(shape, s, pos, lat=0.0):
+    """``point_at`` as it was (np.clip on scalars)."""
+    import math
+
+    pos = float(np.clip(pos, 0.0, s[-1]))
+    k = int(np.clip(np.searchsorted(s, pos, side="right") - 1, 0, len(s) - 2))
+    a, b = shape[k], shape[k + 1]
+    L = float(s[k + 1] - s[k]) or 1e-9
+    t = (pos - s[k]) / L
+    h = math.atan2(b[1] - a[1], b[0] - a[0])
+    base = a + t * (b - a)
+    return np.array([base[0] - lat * math.sin(h), base[1] + lat * math.cos(h), h])
+
+
+@pytest.mark.parametrize("n_points", [2, 5])
+def test_point_at_and_project_with_segments_same_as_before(n_points):
+    from lexsumo.sumo.polyline import point_at
+
+    rng = np.random.default_rng(10 + n_points)
+    shape = np.cumsum(rng.normal(size=(n_points, 2)) * 10.0, axis=0)
+    s = _arc(shape)
+    seg = np.hstack([shape[:-1], shape[1:]])
+    for p in rng.normal(size=(200, 2)) * 30.0:
+        assert project(shape, s, p, seg) == _project_ref(shape, s, p)
+    for pos in [*rng.uniform(-5.0, s[-1] + 5.0, 200), 0.0, float(s[-1]), float(s[1])]:
+        lat = float(rng.normal())
+        assert np.array_equal(point_at(shape, s, pos, lat), _point_at_ref(shape, s, pos, lat))
+
+
+def test_frame_changes_same_as_stacked():
+    """world_to_local / vec_world_to_local fill their output instead of np.stack: the
+    same values."""
+    from lexsumo.driving.scene import EgoState, vec_world_to_local, world_to_local
+
+    rng = np.random.default_rng(5)
+    for _ in range(300):
+        ego = EgoState(*(rng.normal(size=3) * [300.0, 300.0, 3.0]), 5.0)
+        c, s = np.cos(ego.yaw), np.sin(ego.yaw)
+        for shape in [(2,), (5, 2), (8, 24, 2)]:
+            v = rng.normal(size=shape) * 300.0
+            d = v - np.array([ego.x, ego.y])
+            ref = np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], -1)
+            rot = np.stack([c * v[..., 0] + s * v[..., 1], -s * v[..., 0] + c * v[..., 1]], -1)
+            assert np.array_equal(world_to_local(ego, v), ref)
+            assert np.array_equal(vec_world_to_local(ego, v), rot)
+
+
+def test_lane_order_rounding_same_as_round_of_numpy_floats():
+    """_lanes_world sorts by np.round(dist, 1) (one call) instead of round(dist[k], 1)."""
+    rng = np.random.default_rng(6)
+    d = np.concatenate([rng.uniform(0, 60, 20000), np.arange(0, 60, 0.05)])
+    assert np.round(d, 1).tolist() == [float(round(v, 1)) for v in d]
