@@ -133,7 +133,7 @@ _RANGES = {"ego_v": (0.0, SPEED_MAX), "goal_xy": (-COORD_MAX, COORD_MAX),
            "lane_speed": (0.0, SPEED_MAX), "agent_heading": (-HEADING_MAX, HEADING_MAX),
            "agent_length": (_POS, SIZE_MAX), "agent_width": (_POS, SIZE_MAX),
            "agent_mass": (_POS, MASS_MAX), "agent_xy": (-COORD_MAX, COORD_MAX),
-           "agent_vel": (-SPEED_MAX, SPEED_MAX)}
+           "agent_vel": (-SPEED_MAX, SPEED_MAX), "area_xy": (-COORD_MAX, COORD_MAX)}
 _LANE_FIELDS = ("lane_xy", "lane_width", "lane_speed")
 _AGENT_FIELDS = ("agent_heading", "agent_length", "agent_width", "agent_mass", "agent_xy",
                  "agent_vel", "agent_kind")
