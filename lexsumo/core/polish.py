@@ -1,4 +1,4 @@
-"""Lexicographic polish: slide along the boundary of satisfied higher levels (generic core).
+"""Lexicographic polish: minimise level by level, holding the higher ones (generic core).
 
 After the time-scale schedule (Algorithm 2) the rank is usually right but the
 magnitudes are not: once λ is large, a plain descent step on ``Σ λ^(-i) L_i`` cannot
@@ -6,27 +6,25 @@ slide along the boundary of a satisfied higher level (it gives the higher level 
 or stalls), so an unavoidable violation is larger than needed and lower levels end
 just above the tolerance.
 
-``polish(level_fn, z, lo, hi, cfg)`` works level by level, most important first. For
-level j it takes ``cfg.iters`` steps on ``L_j`` alone:
+``polish(level_fn, z, lo, hi, cfg)`` works level by level, most important first. Level
+j is minimised with at most ``cfg.iters`` steps, each an SQP-like step on the working
+set of the higher levels (``lexsumo.core.lexstep``: a saddle-free Newton step on the
+Hessian of the Lagrangian in the null space of the held levels plus a Gauss-Newton
+restoration; the projected steepest-descent direction when it fails) with a
+lexicographic backtracking test: a trial ``clip(z + s d, lo, hi)`` (else its
+second-order correction) is accepted only if ``L_j`` decreases by the Armijo amount and
+no higher level i exceeds its cap, fixed when level i's own pass ended at
+``L_i* = L_i``: ``max(L_i*, tol / 2)`` if satisfied (``L_i* <= tol``: it stays
+satisfied), ``L_i* (1 + rel)`` otherwise (the caps do not compound over passes). So a
+violated level is first minimised to its (local) minimum, then held within ``rel``.
 
-  * direction: ``-P ∇L_j``, where P projects onto the free coordinates (a coordinate
-    at a bound whose gradient pushes out is fixed) and onto the null space of the
-    gradients of the active higher levels i < j (those with ``L_i > 0``: at their
-    minimum or just on a satisfied boundary), via ``pinv`` of the (normalised) rows,
-    plus a Gauss-Newton restoration that pulls the active levels back to ``L_i0`` (tol/4
-    if satisfied): a curved boundary is left at second order along its tangent;
-  * lexicographic backtracking: the trial ``clip(z + s d, lo, hi)`` is accepted only if
-    ``L_j`` decreases by the Armijo amount and no higher level gets worse beyond its
-    allowance: ``max(L_i, tol / 2)`` for a satisfied level (``L_i <= tol``: it stays
-    satisfied), ``max(L_i, L_i0 (1 + rel))`` otherwise, ``L_i0`` its value when the pass
-    over level j started (so the growth does not compound); ``s ← beta s``, at most
-    ``max_ls`` trials;
-    the next trial length doubles the last accepted one, within ``[step0, step_max]``.
-
-Fixed budget (at most ``N · iters`` steps; a level stops after 3 failed steps in a row),
-traceable inside one jitted solve.
-A step is only taken when it is lexicographically no worse, so the result is never
-lexicographically worse than the input (up to ``rel`` on violated higher levels).
+Fixed budget (at most ``N · iters`` steps; a level stops after a step that fails or
+decreases it by less than ``ftol`` relative),
+traceable inside one jitted solve. A step is only taken when it keeps every higher
+level within its cap, so the result is never lexicographically worse than the input
+beyond ``rel`` on violated higher levels (and ``tol / 2`` on satisfied ones).
+``polish_best`` polishes the ``cfg.n_polish`` best distinct starts of a multi-start
+result and keeps the lexicographically best.
 """
 
 from __future__ import annotations
@@ -39,12 +37,13 @@ import jax
 import jax.numpy as jnp
 from jax import lax
 
-from lexsumo.core.rulebook import RANK_TOL
+from lexsumo.core.lexstep import correction, gradient_direction, newton_direction, working_set
+from lexsumo.core.rulebook import RANK_TOL, select_best
 
 __all__ = ["POLISH_OPTIONS", "PolishConfig", "polish", "polish_best"]
 
-#: solver options of method "lex-polish" on top of time-scale's (steps per level, trials)
-POLISH_OPTIONS = ("polish_iters", "polish_ls")
+#: solver options of method "lex-polish" on top of time-scale's
+POLISH_OPTIONS = ("polish_iters", "polish_ls", "polish_starts", "polish_rel")
 
 
 @dataclass(frozen=True)
@@ -53,41 +52,20 @@ class PolishConfig:
 
     n_levels: int = 1
     iters: int = 20  # at most this many steps per level
-    max_ls: int = 16
-    step0: float = 0.05
-    step_max: float = 0.5
-    beta: float = 0.3
+    max_ls: int = 10  # trials per line search of the gradient fallback
+    newton_ls: int = 6  # trials per line search of the Newton step (s = 1, 1/2, ...)
+    ftol: float = 1e-6  # a level stops when a step decreases it by less (relative)
+    n_polish: int = 2  # best distinct starts polished
+    step0: float = 0.05  # gradient fallback: first trial length
+    step_max: float = 0.25  # Newton steps are capped at this length
+    beta: float = 0.4
     c1: float = 1e-4
-    rel: float = 1e-6  # allowed relative growth of a violated higher level per level pass
+    rel: float = 1e-4  # cap of a violated higher level: L_i* (1 + rel)
     tol: float = RANK_TOL
     rcond: float = 1e-6
     gmin: float = 1e-7  # a level's gradient norm below this counts as zero
     r_max: float = 0.01  # restoration steps longer than this are dropped
-
-
-def _direction(g: Any, jac: Any, lv: Any, lv0: Any, z: Any, lo: Any, hi: Any, j: Any,
-               cfg: PolishConfig) -> Any:
-    """Projected steepest-descent direction ``(n,)`` for level j (zero if none) and the
-    restoration step ``(n,)`` for the active higher levels (``lv0 (N,)``: their targets)."""
-    free = ~(((z <= lo) & (g > 0)) | ((z >= hi) & (g < 0)))
-    a = jnp.where(free[None, :], jac, 0.0)  # (N, n)
-    nrm = jnp.linalg.norm(a, axis=1, keepdims=True)
-    # active: higher levels > 0 whose gradient is not numerically zero (an interior
-    # minimum of a violated level is left to the acceptance test, not projected out)
-    act = (jnp.arange(cfg.n_levels) < j) & (lv > 0) & (nrm[:, 0] > cfg.gmin)
-    a = jnp.where(act[:, None], a, 0.0)
-    a = a / jnp.where(nrm > 0, nrm, 1.0)
-    gf = jnp.where(free, g, 0.0)
-    p = gf - jnp.linalg.pinv(a, rtol=cfg.rcond) @ (a @ gf)
-    pn = jnp.linalg.norm(p)
-    d = jnp.where(pn > 0, -p / jnp.where(pn > 0, pn, 1.0), 0.0)
-    # restoration: a Gauss-Newton step bringing the active levels back to their value at
-    # the start of this level's pass (satisfied ones: to tol / 4)
-    target = jnp.where(lv0 <= cfg.tol, 0.25 * cfg.tol, lv0)
-    e = jnp.where(act, jnp.maximum(lv - target, 0.0), 0.0)
-    a_raw = jnp.where(act[:, None] & free[None, :], jac, 0.0)
-    r = -jnp.linalg.pinv(a_raw, rtol=cfg.rcond) @ e
-    return d, jnp.where(jnp.linalg.norm(r) <= cfg.r_max, r, 0.0)  # only small corrections
+    dedup: float = 1e-3  # starts closer than this (max norm) count as one
 
 
 def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
@@ -96,79 +74,145 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
     jac_fn = jax.jacfwd(level_fn)
     idx = jnp.arange(cfg.n_levels)
 
-    def step(j: Any, z: Any, s_prev: Any, lv0: Any) -> tuple[Any, Any]:
-        lv, jac = level_fn(z), jac_fn(z)
+    def search(j: Any, z: Any, d: Any, s0: Any, lv: Any, jac: Any, cap: Any, ws: Any,
+               beta: float, max_ls: int) -> tuple[Any, Any, Any, Any]:
+        """Backtracking along d from length s0: (z_new, accepted, s, L_j(z_new))."""
         g = jac[j]
-        d, r = _direction(g, jac, lv, lv0, z, lo, hi, j, cfg)
-        higher = idx < j
-        allow = jnp.where(lv0 <= cfg.tol, jnp.maximum(lv, 0.5 * cfg.tol),
-                          jnp.maximum(lv, lv0 * (1.0 + cfg.rel)))
+        allow = jnp.where(idx < j, jnp.maximum(cap, lv), jnp.inf)
 
-        def ok_at(s: Any) -> tuple[Any, Any]:
-            zn = jnp.clip(z + s * d + r, lo, hi)
-            ln = level_fn(zn)
-            dec = ln[j] - lv[j] <= cfg.c1 * jnp.dot(g, zn - z)
-            keep = jnp.all(jnp.where(higher, ln <= allow, True))
-            return zn, dec & keep & (ln[j] < lv[j]) & jnp.all(jnp.isfinite(ln))
-
-        def cond(c: tuple) -> Any:
-            return (~c[2]) & (c[3] < cfg.max_ls)
+        def tests(zn: Any, ln: Any) -> tuple[Any, Any]:
+            dec = (ln[j] - lv[j] <= cfg.c1 * jnp.dot(g, zn - z)) & (ln[j] < lv[j])
+            return dec & jnp.all(jnp.isfinite(ln)), jnp.all(ln <= allow)
 
         def body(c: tuple) -> tuple:
-            s, _, _, i = c
-            s = jnp.where(i > 0, s * cfg.beta, s)
-            zn, ok = ok_at(s)
-            return s, zn, ok, i + 1
+            s, _, _, _, i = c
+            s = jnp.where(i > 0, s * beta, s)
+            zn = jnp.clip(z + s * d, lo, hi)
+            ln = level_fn(zn)
+            dec, keep = tests(zn, ln)
 
-        s0 = jnp.clip(2.0 * s_prev, cfg.step0, cfg.step_max)
-        live = (lv[j] > 0) & jnp.any(d != 0)
-        s, zn, ok, _ = lax.while_loop(cond, body, (s0, z, ~live, 0))
-        ok = ok & live
-        return jnp.where(ok, zn, z), jnp.where(ok, s, jnp.maximum(s, 1e-12))
+            def soc(_: Any) -> tuple[Any, Any, Any]:  # second-order correction of the trial
+                rs = correction(ws, jac_fn(zn), ln, (idx < j) & (ln > allow), cfg.gmin,
+                                cfg.r_max, cfg.rcond)
+                zc = jnp.clip(zn + rs[0], lo, hi)
+                lc = level_fn(zc)
+                dc, kc = tests(zc, lc)
 
-    def level(j: Any, z: Any) -> Any:
-        def go(c: tuple) -> Any:  # stop after 3 failed steps in a row
-            return (c[2] < cfg.iters) & (c[3] < 3)
+                def on_sqrt(_: Any) -> tuple[Any, Any, Any]:
+                    zq = jnp.clip(zn + rs[1], lo, hi)
+                    lq = level_fn(zq)
+                    dq, kq = tests(zq, lq)
+                    return zq, dq & kq, lq[j]
 
-        def it(c: tuple) -> tuple:
-            zn, s = step(j, c[0], c[1], lv0)
-            moved = jnp.any(zn != c[0])
-            return zn, s, c[2] + 1, jnp.where(moved, 0, c[3] + 1)
+                return lax.cond(dc & kc, lambda _: (zc, dc & kc, lc[j]), on_sqrt, None)
 
-        lv0 = level_fn(z)
-        c0 = (z, jnp.asarray(cfg.step0 / 2.0), 0, 0)
-        return lax.while_loop(go, it, c0)[0]
+            # only a trial that decreases L_j but leaves a higher level's cap is corrected
+            zc, good, lj = lax.cond(dec & ~keep, soc, lambda _: (zn, dec & keep, ln[j]), None)
+            return s, zc, good, lj, i + 1
 
-    return lax.fori_loop(0, cfg.n_levels, level, jnp.clip(z0, lo, hi))
+        live = jnp.any(d != 0)
+        s, zn, good, lj, _ = lax.while_loop(lambda c: (~c[2]) & (c[4] < max_ls), body,
+                                            (s0, z, ~live, lv[j], 0))
+        good = good & live
+        return jnp.where(good, zn, z), good, s, jnp.where(good, lj, lv[j])
+
+    def step(j: Any, z: Any, s_prev: Any, cap: Any, star: Any) -> tuple[Any, Any, Any, Any]:
+        """One step on level j: (z_new, trial length, L_j before, L_j after)."""
+        lv, jac = level_fn(z), jac_fn(z)
+        g = jac[j]
+        target = jnp.where(star <= cfg.tol, 0.25 * cfg.tol, star)
+        ws = working_set(g, jac, lv, target, z, lo, hi, j, cfg.gmin, cfg.rcond)
+        d = newton_direction(level_fn, ws, z, g, jac, lv, j, cfg.step_max, cfg.r_max,
+                             cfg.rcond)
+        res = search(j, z, d, jnp.asarray(1.0), lv, jac, cap, ws, 0.5, cfg.newton_ls)
+
+        def fallback(_: Any) -> tuple[Any, Any, Any, Any]:
+            s0 = jnp.clip(2.0 * s_prev, cfg.step0, cfg.step_max)
+            return search(j, z, gradient_direction(ws, g), s0, lv, jac, cap, ws, cfg.beta,
+                          cfg.max_ls)
+
+        zn, good, s, lj = lax.cond(res[1], lambda _: (res[0], res[1], s_prev, res[3]),
+                                   fallback, None)
+        return (jnp.where(good, zn, z), jnp.where(good, s, jnp.maximum(s, 1e-12)), lv[j],
+                jnp.where(good, lj, lv[j]))
+
+    def level(j: Any, c: tuple) -> tuple:
+        z, cap, star = c
+
+        def go(s: tuple) -> Any:  # a violated level; stop after a failed / negligible step
+            return (s[2] < cfg.iters) & ~s[3] & (s[4] > cfg.tol)
+
+        def it(s: tuple) -> tuple:
+            zn, sp, l0, l1 = step(j, s[0], s[1], cap, star)
+            return zn, sp, s[2] + 1, l0 - l1 <= cfg.ftol * l0, l1
+
+        lj = level_fn(z)[j]
+        z, _, _, _, lj = lax.while_loop(go, it, (z, jnp.asarray(cfg.step0 / 2.0), 0, False, lj))
+        cap = cap.at[j].set(jnp.where(lj <= cfg.tol, jnp.maximum(lj, 0.5 * cfg.tol),
+                                      lj * (1.0 + cfg.rel)))
+        return z, cap, star.at[j].set(lj)
+
+    inf = jnp.full(cfg.n_levels, jnp.inf)
+    return lax.fori_loop(0, cfg.n_levels, level, (jnp.clip(z0, lo, hi), inf, inf))[0]
 
 
 def polish_config(n_levels: int, opts: dict[str, Any]) -> PolishConfig:
-    """``PolishConfig`` from solver options ``polish_iters`` (20), ``polish_ls`` (16)."""
-    kw = {"iters": opts.get("polish_iters", 20), "max_ls": opts.get("polish_ls", 16)}
-    for key, v in zip(POLISH_OPTIONS, kw.values(), strict=True):
+    """``PolishConfig`` from solver options ``polish_iters`` (20), ``polish_ls`` (10),
+    ``polish_starts`` (2), ``polish_rel`` (1e-4)."""
+    d = PolishConfig()
+    kw = {"iters": opts.get("polish_iters", d.iters), "max_ls": opts.get("polish_ls", d.max_ls),
+          "n_polish": opts.get("polish_starts", d.n_polish)}
+    for key, v in zip(POLISH_OPTIONS, kw.values(), strict=False):
         if not isinstance(v, int) or isinstance(v, bool) or v < 1:
             raise ValueError(f"option {key}: expected an integer >= 1, got {v!r}")
-    return PolishConfig(n_levels=n_levels, tol=float(opts.get("tol", RANK_TOL)), **kw)
+    rel = opts.get("polish_rel", d.rel)
+    if isinstance(rel, bool) or not isinstance(rel, int | float) or not 0 <= rel <= 0.1:
+        raise ValueError(f"option polish_rel: expected a number in [0, 0.1], got {rel!r}")
+    return PolishConfig(n_levels=n_levels, tol=float(opts.get("tol", RANK_TOL)),
+                        rel=float(rel), **kw)
+
+
+def _distinct_best(lv: Any, f: Any, z: Any, m: int, tol: float, dedup: float) -> Any:
+    """Indices ``(m,)`` of the m lexicographically best rows of ``lv (K, N)``, skipping
+    rows within ``dedup`` (max norm of ``z (K, n)``) of one already taken while others
+    remain (a row may repeat when fewer than m are distinct)."""
+    taken = jnp.zeros(lv.shape[0], bool)
+    near = jnp.zeros(lv.shape[0], bool)
+    out = []
+    for _ in range(m):
+        cand = ~taken & ~near
+        cand = jnp.where(jnp.any(cand), cand, ~taken)
+        cand = jnp.where(jnp.any(cand), cand, jnp.ones_like(taken))
+        b = select_best(jnp.where(cand[:, None], lv, jnp.inf), jnp.where(cand, f, jnp.inf), tol)
+        out.append(b)
+        taken = taken.at[b].set(True)
+        near = near | (jnp.max(jnp.abs(z - z[b]), axis=1) <= dedup)
+    return jnp.stack(out)
 
 
 def polish_best(out: dict[str, Any], level_fn: Callable[[Any], Any], off: Any, scl: Any,
                 zlo: Any, zhi: Any, opts: dict[str, Any], rb: Any, data: Any) -> dict[str, Any]:
-    """Polish the best start of a multi-start result (traceable).
+    """Polish the best distinct starts of a multi-start result (traceable).
 
     ``out`` holds per start ``x (K, n)``, ``lv (K, N)``, ``f (K,)``, ``lam (K,)``,
     ``violations (K, R)`` and ``best``; the solve ran in ``z = (x - off) / scl``
-    (``level_fn(z) -> (N,)``, box ``[zlo, zhi]``). Row ``best`` is replaced by its polish
-    (never lexicographically worse, so it stays the best); f is the normalised candidate.
+    (``level_fn(z) -> (N,)``, box ``[zlo, zhi]``). The ``polish_starts`` best distinct
+    rows are replaced by their polish and ``best`` is selected again; f is the
+    normalised candidate at each row's λ.
     """
-    b = out["best"]
     n_lv = out["lv"].shape[1]
-    z = polish(level_fn, (out["x"][b] - off) / scl, zlo, zhi, polish_config(n_lv, opts))
-    x = jnp.clip(off + scl * z, off + scl * zlo, off + scl * zhi)
-    lv = level_fn(z)
-    w = jnp.exp(-jnp.arange(n_lv) * jnp.log(out["lam"][b]))
+    cfg = polish_config(n_lv, opts)
+    k = out["x"].shape[0]
+    zs = (out["x"] - off) / scl
+    rows = _distinct_best(out["lv"], out["f"], zs, min(cfg.n_polish, k), cfg.tol, cfg.dedup)
+    zp = lax.map(lambda z: polish(level_fn, z, zlo, zhi, cfg), zs[rows])
+    xp = jnp.clip(off + scl * zp, off + scl * zlo, off + scl * zhi)
+    lvp = jax.vmap(level_fn)(zp)
+    w = jnp.exp(-jnp.arange(n_lv)[None, :] * jnp.log(out["lam"][rows])[:, None])
     new = dict(out)
-    new["x"] = out["x"].at[b].set(x)
-    new["lv"] = out["lv"].at[b].set(lv)
-    new["f"] = out["f"].at[b].set(jnp.dot(w, lv))
-    new["violations"] = out["violations"].at[b].set(rb.eval_jax(x, data))
+    new["x"] = out["x"].at[rows].set(xp)
+    new["lv"] = out["lv"].at[rows].set(lvp)
+    new["f"] = out["f"].at[rows].set(jnp.sum(w * lvp, axis=1))
+    new["violations"] = out["violations"].at[rows].set(jax.vmap(lambda x: rb.eval_jax(x, data))(xp))
+    new["best"] = select_best(new["lv"], new["f"], cfg.tol, cfg.rel)
     return new

@@ -71,14 +71,16 @@ def rank_of_levels(lv: Any, tol: float = RANK_TOL) -> Any:
     return xp.where(xp.any(bad, axis=-1), xp.argmax(bad, axis=-1), n)
 
 
-def select_best(lv: Any, f: Any, tol: float = RANK_TOL) -> Any:
+def select_best(lv: Any, f: Any, tol: float = RANK_TOL, rel: float = 0.0) -> Any:
     """Index of the lexicographically best row of ``lv (K, N)``; ties -> lower ``f (K,)``,
-    then lower index. Traceable."""
+    then lower index. At each level the rows within ``tol + rel · |best|`` of the best
+    are tied (``rel > 0``: the slack a lexicographic polish may spend). Traceable."""
     xp = jnp if isinstance(lv, jax.Array) else np
     keep = xp.ones(lv.shape[0], dtype=bool)
     for j in range(lv.shape[1]):
         col = xp.where(keep, lv[:, j], xp.inf)
-        keep = keep & (lv[:, j] <= xp.min(col) + tol)
+        best = xp.min(col)
+        keep = keep & (lv[:, j] <= best + tol + rel * xp.abs(best))
     return xp.argmin(xp.where(keep, f, xp.inf))
 
 

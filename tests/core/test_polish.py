@@ -1,13 +1,18 @@
-"""lex-polish: the time-scale schedule plus a lexicographic polish reaches the optimum on the
-boundary of a satisfied higher rule, where plain time-scale stops short."""
+"""lex-polish: the time-scale schedule plus a lexicographic (SQP-like) polish reaches the
+optimum on the boundary of a satisfied higher rule, where plain time-scale stops short,
+and is never lexicographically worse than its input."""
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import lexsumo as lx
+from lexsumo.core.polish import PolishConfig, polish
 
 BOX = (np.full(2, -5.0), np.full(2, 5.0))
 X0 = np.array([-3.0, 0.5])
@@ -43,29 +48,97 @@ def test_polish_reaches_boundary_optimum_time_scale_does_not(hinge_rb: lx.Rulebo
     assert ts.violations[1] > 6.75 + 1e-3  # the known failure: stuck short of the boundary
 
 
-def test_polish_curved_boundary_within_tolerance(circle_rb: lx.Rulebook) -> None:
+def test_polish_curved_boundary(circle_rb: lx.Rulebook) -> None:
+    """The Newton step on the Lagrangian's Hessian follows the curved boundary."""
     best = (np.sqrt(10.0) - 1.0) ** 2
     ts = lx.solve(circle_rb, X0, method="time-scale", bounds=BOX, **OPTS)
     lp = lx.solve(circle_rb, X0, method="lex-polish", bounds=BOX, **OPTS)
     assert lp.rank == 1 and lp.violations[0] <= lx.RANK_TOL
-    assert lp.violations[1] <= ts.violations[1] + 1e-12
-    assert lp.violations[1] < best * (1 + 1e-3)
+    assert ts.violations[1] > best * (1 + 1e-3)
+    assert lp.violations[1] < best * (1 + 1e-5)
+    np.testing.assert_allclose(lp.x, np.array([3.0, 1.0]) / np.sqrt(10.0), atol=1e-4)
 
 
-def test_polish_unavoidable_top_violation_not_worse() -> None:
-    """An unavoidable top violation (least at x0 = 2): the polish keeps it and improves the
-    lower rule; never lexicographically worse than time-scale."""
+def test_polish_slides_along_squared_hinge_to_the_corner() -> None:
+    """Driving rules are squared hinges (zero gradient on their boundary). Top: stay in the
+    disc |x| <= 1, squared; middle: x1 >= 0.5, squared (satisfiable on the disc); lower:
+    linear pull to the right, 4 - x0. Optimum at the corner (√0.75, 0.5), 4 - √0.75."""
+    rb = lx.Rulebook([
+        lx.Rule("disc", lambda x: jnp.maximum(0.0, x[0] ** 2 + x[1] ** 2 - 1.0) ** 2),
+        lx.Rule("up", lambda x: jnp.maximum(0.0, 0.5 - x[1]) ** 2),
+        lx.Rule("right", lambda x: 4.0 - x[0]),
+    ])
+    x0 = np.array([-0.5, 0.9])
+    ts = lx.solve(rb, x0, method="time-scale", bounds=BOX, **OPTS)
+    lp = lx.solve(rb, x0, method="lex-polish", bounds=BOX, **OPTS)
+    assert lp.rank == 2 and np.all(lp.violations[:2] <= lx.RANK_TOL)
+    assert lp.violations[2] <= ts.violations[2]
+    assert abs(lp.violations[2] - (4.0 - np.sqrt(0.75))) < 1e-3
+    np.testing.assert_allclose(lp.x, [np.sqrt(0.75), 0.5], atol=2e-3)
+
+
+def test_polish_unavoidable_top_violation_minimised_then_held() -> None:
+    """An unavoidable top violation (least, 1, at x0 = 2): the polish keeps it within its
+    relative cap (1 + polish_rel) and then improves the lower rule; lower = x0² + x1²
+    cannot go below (2 - 0.01)² = 3.9601 with x0 within 0.01 of 2 (rel = 1e-4)."""
     rb = lx.Rulebook([lx.Rule("top", lambda x: (x[0] - 2.0) ** 2 + 1.0),
                       lx.Rule("low", lambda x: jnp.sum(x**2))])
-    ts = lx.solve(rb, X0, method="time-scale", bounds=BOX, **OPTS)
+    ts = lx.solve(rb, X0, method="time-scale", bounds=BOX, starts=4, **OPTS)
     lp = lx.solve(rb, X0, method="lex-polish", bounds=BOX, starts=4, **OPTS)
     assert lp.rank == 0
-    assert rb.compare(lp.violations, ts.violations) <= 0
-    assert abs(lp.violations[0] - 1.0) < 1e-6 and lp.violations[1] < 4.0 + 1e-3
+    assert lp.violations[0] <= ts.violations[0] * (1 + 1e-4) + 1e-12
+    assert 3.96 - 1e-9 <= lp.violations[1] < min(ts.violations[1], 3.99)
+    exact = lx.solve(rb, X0, method="lex-polish", bounds=BOX, starts=4, polish_rel=0.0, **OPTS)
+    assert exact.violations[0] <= ts.violations[0] + 1e-12  # rel = 0: not even the slack
+
+
+N_DIM, N_LV = 4, 3
+
+
+def _levels(p: dict, z: jax.Array) -> jax.Array:
+    """Random levels: squared hinges of convex-quadratic gaps (some satisfiable, some not),
+    a quadratic bowl last; ``z (N_DIM,)`` in the unit box."""
+    d = z[None, :] - p["c"]
+    quad = jnp.einsum("ki,kij,kj->k", d, p["q"], d)
+    return jnp.concatenate([jnp.maximum(0.0, quad[:-1] + p["b"][:-1]) ** 2, quad[-1:]])
+
+
+@jax.jit
+def _polish_random(p: dict, z0: jax.Array) -> jax.Array:
+    cfg = PolishConfig(n_levels=N_LV, rel=0.0)
+    return polish(lambda z: _levels(p, z), z0, jnp.zeros(N_DIM), jnp.ones(N_DIM), cfg)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 100_000))
+def test_polish_never_worse_than_its_input(seed: int) -> None:
+    """With polish_rel = 0, the output is lexicographically no worse than the input in the
+    exact order where a satisfied level (<= RANK_TOL) counts as 0."""
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=(N_LV, N_DIM, N_DIM)) * 0.5
+    p = {"q": jnp.asarray(np.einsum("kij,klj->kil", a, a) + 0.1 * np.eye(N_DIM)),
+         "c": jnp.asarray(rng.uniform(0.0, 1.0, size=(N_LV, N_DIM))),
+         "b": jnp.asarray(rng.uniform(-0.3, 0.3, size=N_LV))}
+    z0 = jnp.asarray(rng.uniform(0.0, 1.0, size=N_DIM))
+    z = np.asarray(_polish_random(p, z0))
+    assert np.all((z >= 0) & (z <= 1))
+
+    def q(v: jax.Array) -> np.ndarray:
+        v = np.asarray(v)
+        return np.where(v <= lx.RANK_TOL, 0.0, v)
+
+    out, inp = q(_levels(p, jnp.asarray(z))), q(_levels(p, z0))
+    diff = np.flatnonzero(out != inp)
+    assert diff.size == 0 or out[diff[0]] < inp[diff[0]], (out, inp)
+    assert np.any(out != inp) or np.all(z == np.asarray(z0))  # moved only if it gained
 
 
 def test_polish_options_validated(hinge_rb: lx.Rulebook) -> None:
     with pytest.raises(ValueError, match="polish_iters"):
         lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_iters=0)
+    with pytest.raises(ValueError, match="polish_starts"):
+        lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_starts=0)
+    with pytest.raises(ValueError, match="polish_rel"):
+        lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_rel=-1.0)
     with pytest.raises(ValueError, match="unknown option"):
         lx.solve(hinge_rb, X0, method="time-scale", bounds=BOX, polish_iters=3)
