@@ -44,15 +44,14 @@ class WorkingSet(NamedTuple):
     target: Any
 
 
-def working_set(g: Any, jac: Any, lv: Any, target: Any, z: Any, lo: Any, hi: Any, j: Any,
-                gmin: float, rcond: float) -> WorkingSet:
-    """The working set of level j (module doc); ``g = jac[j]``, ``target (N,)`` the values
-    the held levels are restored to."""
-    n_lv, n = jac.shape
+def working_set(g: Any, jac: Any, lv: Any, target: Any, z: Any, lo: Any, hi: Any,
+                held: Any, gmin: float, rcond: float) -> WorkingSet:
+    """The working set of a level with gradient ``g (n,)`` (module doc): among the levels
+    ``held (N,)``; ``target (N,)`` the values they are restored to."""
     free = ~(((z <= lo) & (g > 0)) | ((z >= hi) & (g < 0)))
     a = jnp.where(free[None, :], jac, 0.0)
     nrm = jnp.linalg.norm(a, axis=1)
-    act = (jnp.arange(n_lv) < j) & (lv > 0) & (nrm > gmin)
+    act = held & (lv > 0) & (nrm > gmin)
     gf = jnp.where(free, g, 0.0)
 
     def normed(mask: Any) -> Any:
@@ -103,13 +102,26 @@ def gradient_direction(ws: WorkingSet, g: Any) -> Any:
     return jnp.where(pn > 1e-14, p / jnp.where(pn > 1e-14, pn, 1.0), 0.0)
 
 
+def barrier(jac: Any, lv: Any, cap: Any, mask: Any, t: Any) -> tuple[Any, Any, Any]:
+    """Log-barrier ``-t Σ log(cap_i - L_i)`` over the levels ``mask (N,)`` below their cap:
+    (weights ``t / s_i (N,)``, its gradient ``(n,)``, its Gauss-Newton part of the
+    Hessian ``Σ t g_i g_i' / s_i² (n, n)``), ``s_i = cap_i - L_i``."""
+    s = cap - lv
+    on = mask & (s > 0) & jnp.isfinite(cap)
+    w = jnp.where(on, t / jnp.where(on, s, 1.0), 0.0)
+    outer = jac.T @ ((w * w / jnp.maximum(t, 1e-300))[:, None] * jac)
+    return w, w @ jac, outer
+
+
 def newton_direction(level_fn: Callable[[Any], Any], ws: WorkingSet, z: Any, g: Any,
-                     jac: Any, lv: Any, j: Any, step_max: float, r_max: float,
-                     rcond: float) -> Any:
-    """Saddle-free SQP step ``(n,)`` of level j on the working set (module doc)."""
+                     jac: Any, lv: Any, j: Any, bar: tuple[Any, Any, Any], step_max: float,
+                     r_max: float, rcond: float) -> Any:
+    """Saddle-free SQP step ``(n,)`` of level j on the working set (module doc); ``g`` is
+    the gradient of ``L_j`` plus the barrier ``bar`` (``barrier``) of the violated held
+    levels, whose Hessian is added."""
     n_lv = lv.shape[0]
-    w = jnp.where(jnp.arange(n_lv) == j, 1.0, ws.mu)
-    hess = jax.hessian(lambda x: jnp.dot(w, level_fn(x)))(z)  # (n, n) of the Lagrangian
+    w = jnp.where(jnp.arange(n_lv) == j, 1.0, ws.mu) + bar[0]
+    hess = jax.hessian(lambda x: jnp.dot(w, level_fn(x)))(z) + bar[2]  # of the Lagrangian
     hess = jnp.where(jnp.isfinite(hess), hess, 0.0)
     d_r = _restoration(ws.act, ws.free, ws.target, jac, lv, r_max, rcond)
     zb = ws.basis

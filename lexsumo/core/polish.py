@@ -37,7 +37,13 @@ import jax
 import jax.numpy as jnp
 from jax import lax
 
-from lexsumo.core.lexstep import correction, gradient_direction, newton_direction, working_set
+from lexsumo.core.lexstep import (
+    barrier,
+    correction,
+    gradient_direction,
+    newton_direction,
+    working_set,
+)
 from lexsumo.core.rulebook import RANK_TOL, select_best
 
 __all__ = ["POLISH_OPTIONS", "PolishConfig", "polish", "polish_best"]
@@ -61,6 +67,7 @@ class PolishConfig:
     beta: float = 0.4
     c1: float = 1e-4
     rel: float = 1e-4  # cap of a violated higher level: L_i* (1 + rel)
+    barrier: float = 1e-4  # log-barrier weight of the violated higher levels, times L_j
     tol: float = RANK_TOL
     rcond: float = 1e-6
     gmin: float = 1e-7  # a level's gradient norm below this counts as zero
@@ -121,14 +128,19 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
         lv, jac = level_fn(z), jac_fn(z)
         g = jac[j]
         target = jnp.where(star <= cfg.tol, 0.25 * cfg.tol, star)
-        ws = working_set(g, jac, lv, target, z, lo, hi, j, cfg.gmin, cfg.rcond)
-        d = newton_direction(level_fn, ws, z, g, jac, lv, j, cfg.step_max, cfg.r_max,
-                             cfg.rcond)
+        # violated higher levels: a log-barrier below their cap (the slack is a volume
+        # around their minimum, where their gradient vanishes); satisfied ones: held
+        violated = (idx < j) & (star > cfg.tol)
+        bar = barrier(jac, lv, cap, violated, cfg.barrier * lv[j])
+        ws = working_set(g + bar[1], jac, lv, target, z, lo, hi, (idx < j) & ~violated,
+                         cfg.gmin, cfg.rcond)
+        d = newton_direction(level_fn, ws, z, g + bar[1], jac, lv, j, bar, cfg.step_max,
+                             cfg.r_max, cfg.rcond)
         res = search(j, z, d, jnp.asarray(1.0), lv, jac, cap, ws, 0.5, cfg.newton_ls)
 
         def fallback(_: Any) -> tuple[Any, Any, Any, Any]:
             s0 = jnp.clip(2.0 * s_prev, cfg.step0, cfg.step_max)
-            return search(j, z, gradient_direction(ws, g), s0, lv, jac, cap, ws, cfg.beta,
+            return search(j, z, gradient_direction(ws, g + bar[1]), s0, lv, jac, cap, ws, cfg.beta,
                           cfg.max_ls)
 
         zn, good, s, lj = lax.cond(res[1], lambda _: (res[0], res[1], s_prev, res[3]),
