@@ -16,6 +16,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ray", action="store_true",
                    help="batch: 1 vs 2 Ray nodes on loopback instead of local workers")
     p.add_argument("--scenes", type=int, metavar="N", help="quality: number of generated scenes")
+    p.add_argument("--variants", metavar="V[,V..]",
+                   help="quality: only these variants (default all)")
     p.add_argument("--steps", metavar="S[,S..]",
                    help="cities: SUMO step lengths in s, 'own' for the configuration's "
                         "(default 0.1,0.5; --quick 0.1)")

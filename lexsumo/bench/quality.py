@@ -1,4 +1,5 @@
-"""``lexsumo bench quality [--json PATH] [--quick] [--scenes N]``: decision quality per method.
+"""``lexsumo bench quality [--json PATH] [--quick] [--scenes N] [--variants V,..]``: decision
+quality per method.
 
 Suite: ``lexsumo.bench.quality_suite.make_suite`` (seeded, deterministic; default 204
 scenes, 12 per category; --quick 34, 2 per category).
@@ -229,7 +230,12 @@ def run_quality(n: int, variants: Any = None, seed: int = 0, cache_dir: Any = No
 def main(args: Any) -> int:
     quick = bool(getattr(args, "quick", False))
     n = getattr(args, "scenes", None) or (2 if quick else 12) * len(CATEGORIES)
-    out = run_quality(int(n), verbose=True)
+    names = getattr(args, "variants", None)
+    names = names.split(",") if names else None
+    bad = sorted(set(names or ()) - set(VARIANTS))
+    if bad:
+        raise SystemExit(f"--variants: unknown {bad}; valid: {', '.join(VARIANTS)}")
+    out = run_quality(int(n), variants=names, verbose=True)
     s = out["suite"]
     print(f"suite: {s['n']} scenes, key {s['key']}, reference at min rank "
           f"{s['ref_min_rank_share']:.3f} (cached={s['ref_cached']})")
