@@ -57,9 +57,9 @@ class PolishConfig:
     """Static polish configuration (hashable). Lengths in units of z (box widths)."""
 
     n_levels: int = 1
-    iters: int = 20  # at most this many steps per level
+    iters: int = 30  # at most this many steps per level
     max_ls: int = 10  # trials per line search of the gradient fallback
-    newton_ls: int = 6  # trials per line search of the Newton step (s = 1, 1/2, ...)
+    newton_ls: int = 8  # trials per line search of the Newton step (s = 1, 1/2, ...)
     ftol: float = 1e-6  # a level stops when a step decreases it by less (relative)
     n_polish: int = 2  # best distinct starts polished
     step0: float = 0.05  # gradient fallback: first trial length
@@ -169,7 +169,7 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
 
 
 def polish_config(n_levels: int, opts: dict[str, Any]) -> PolishConfig:
-    """``PolishConfig`` from solver options ``polish_iters`` (20), ``polish_ls`` (10),
+    """``PolishConfig`` from solver options ``polish_iters`` (30), ``polish_ls`` (10),
     ``polish_starts`` (2), ``polish_rel`` (1e-4)."""
     d = PolishConfig()
     kw = {"iters": opts.get("polish_iters", d.iters), "max_ls": opts.get("polish_ls", d.max_ls),
