@@ -9,8 +9,9 @@ Methods (``METHODS``):
   * ``"preemptive"``: N sequential scipy SLSQP solves (``lexsumo.core.preemptive``).
   * ``"weighted-sum"``: descent on ``Σ w_j L_j`` (``weights`` per level, default 1).
   * ``"dws"``: descent on ``-R(ρ)``, the DWS reward of Veer et al. (``lexsumo.core.scalarise``).
-  * ``"lex-polish"``: ``"time-scale"``, then a lexicographic polish of the best start
-    (``lexsumo.core.polish``; options ``polish_iters``, ``polish_ls``).
+  * ``"lex-polish"``: ``"time-scale"``, then an SQP-like lexicographic polish of the best
+    distinct starts (``lexsumo.core.polish``; options ``polish_iters``, ``polish_ls``,
+    ``polish_starts``, ``polish_rel``).
 
 Line search, schedules and termination conditions: see ``lexsumo.core.descent``.
 

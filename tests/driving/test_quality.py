@@ -76,3 +76,10 @@ def test_build_starts_in_bounds(cat: str) -> None:
     v = cfg.vehicle
     assert np.all(st[:, 0::2] >= v.a_min) and np.all(st[:, 0::2] <= v.a_max)
     assert np.all(np.abs(st[:, 1::2]) <= v.delta_max)
+
+
+def test_variants_filter_rejects_unknown() -> None:
+    from types import SimpleNamespace
+
+    with pytest.raises(SystemExit, match="lex-polsh"):
+        q.main(SimpleNamespace(variants="time-scale,lex-polsh", scenes=2, quick=False, json=None))
