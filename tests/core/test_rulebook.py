@@ -79,6 +79,10 @@ def test_rank_of_levels_batched_and_select_best() -> None:
     lv2 = np.array([[0.0, 1.0], [0.0, 1.0 + 1e-9], [0.0, 1.0]])
     assert int(select_best(lv2, np.array([3.0, 1.0, 1.0]))) == 1
     assert int(select_best(lv2, np.array([1.0, 1.0, 1.0]))) == 0
+    # relative slack (lex-polish): 1.00005 ties with 1.0 at rel = 1e-4, the next level decides
+    lv3 = np.array([[1.0, 5.0], [1.00005, 3.0], [1.0002, 1.0]])
+    assert int(select_best(lv3, np.zeros(3))) == 0
+    assert int(select_best(lv3, np.zeros(3), rel=1e-4)) == 1
 
 
 def test_bad_rulebooks() -> None:
