@@ -6,11 +6,13 @@ slide along the boundary of a satisfied higher level (it gives the higher level 
 or stalls), so an unavoidable violation is larger than needed and lower levels end
 just above the tolerance.
 
-``polish(level_fn, z, lo, hi, cfg)`` works level by level, most important first. Level
-j is minimised with at most ``cfg.iters`` steps, each an SQP-like step on the working
-set of the higher levels (``lexsumo.core.lexstep``: a saddle-free Newton step on the
-Hessian of the Lagrangian in the null space of the held levels plus a Gauss-Newton
-restoration; the projected steepest-descent direction when it fails) with a
+``polish(level_fn, z, lo, hi, cfg)`` works level by level, most important first; a
+satisfied level (``L_j <= tol``) is skipped. A violated level j is minimised with at most
+``cfg.iters`` steps, each an SQP-like step (``lexsumo.core.lexstep``: a saddle-free
+Newton step on the Hessian of the Lagrangian in the null space of the satisfied higher
+levels on their boundary, the violated higher levels held by a log-barrier below their
+cap, plus a Gauss-Newton restoration; the projected steepest-descent direction when it
+fails) with a
 lexicographic backtracking test: a trial ``clip(z + s d, lo, hi)`` (else its
 second-order correction) is accepted only if ``L_j`` decreases by the Armijo amount and
 no higher level i exceeds its cap, fixed when level i's own pass ended at
@@ -19,10 +21,10 @@ satisfied), ``L_i* (1 + rel)`` otherwise (the caps do not compound over passes).
 violated level is first minimised to its (local) minimum, then held within ``rel``.
 
 Fixed budget (at most ``N · iters`` steps; a level stops after a step that fails or
-decreases it by less than ``ftol`` relative),
-traceable inside one jitted solve. A step is only taken when it keeps every higher
-level within its cap, so the result is never lexicographically worse than the input
-beyond ``rel`` on violated higher levels (and ``tol / 2`` on satisfied ones).
+decreases it by less than ``ftol`` relative), traceable inside one jitted solve. A step
+is only taken when it keeps every higher level within its cap, so the result is never
+lexicographically worse than the input beyond ``rel`` on violated higher levels (and
+``tol / 2`` on satisfied ones).
 ``polish_best`` polishes the ``cfg.n_polish`` best distinct starts of a multi-start
 result and keeps the lexicographically best.
 """
@@ -140,8 +142,8 @@ def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
 
         def fallback(_: Any) -> tuple[Any, Any, Any, Any]:
             s0 = jnp.clip(2.0 * s_prev, cfg.step0, cfg.step_max)
-            return search(j, z, gradient_direction(ws, g + bar[1]), s0, lv, jac, cap, ws, cfg.beta,
-                          cfg.max_ls)
+            d_g = gradient_direction(ws, g + bar[1])
+            return search(j, z, d_g, s0, lv, jac, cap, ws, cfg.beta, cfg.max_ls)
 
         zn, good, s, lj = lax.cond(res[1], lambda _: (res[0], res[1], s_prev, res[3]),
                                    fallback, None)
