@@ -60,8 +60,8 @@ def _pick_ego(sumo: Any) -> str:
 
 def subscription_vars(tc: Any) -> tuple[list[int], list[int], list[int]]:
     """The controller's subscriptions: (ego, context vehicle, context person) variables."""
+    from lexsumo.sumo.agents import person_vars, vehicle_vars
     from lexsumo.sumo.egolink import ego_vars
-    from lexsumo.sumo.perceive import person_vars, vehicle_vars
 
     return ego_vars(tc), vehicle_vars(tc), person_vars(tc)
 

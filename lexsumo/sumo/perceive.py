@@ -41,24 +41,15 @@ from lexsumo.driving.scene import (
     world_to_local,
 )
 from lexsumo.sumo import lanes as lanegraph
-from lexsumo.sumo.convert import yaw_from_angle
-from lexsumo.sumo.footprints import followers_keep_distance, lane_velocity
+from lexsumo.sumo.agents import DEFAULT_MASS, Agent, person_vars, read_agents, vehicle_vars
+from lexsumo.sumo.footprints import followers_keep_distance
 from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.route import RoutePath
 from lexsumo.sumo.windows import extended_lanes, lane_windows, meets
 
-__all__ = ["Agent", "Perceived", "Perception", "person_vars", "vehicle_vars"]
+__all__ = ["Perceived", "Perception"]
 
-PERSON_MASS = 75.0  # kg
-PERSON_SIZE = 0.5  # m, footprint side used when SUMO reports a smaller person
-MASS_BY_VCLASS = {
-    "passenger": 1500.0, "taxi": 1500.0, "private": 1500.0, "evehicle": 1600.0,
-    "delivery": 3500.0, "truck": 12000.0, "trailer": 20000.0, "bus": 12000.0,
-    "coach": 14000.0, "tram": 40000.0, "rail_urban": 40000.0, "motorcycle": 250.0,
-    "moped": 120.0, "bicycle": 90.0, "emergency": 3000.0, "army": 5000.0,
-}
-DEFAULT_MASS = 1500.0
 REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
 JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and previous
 # Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
@@ -68,38 +59,6 @@ SIGHT_DECEL = 4.5  # m/s², the braking that sets the speed on sight (``v_sight`
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
-
-
-def vehicle_vars(tc: Any) -> list[int]:
-    """The vehicle context subscription's variables (``tc``: the module's constants)."""
-    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH,
-            tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION]
-
-
-def person_vars(tc: Any) -> list[int]:
-    """The person context subscription's variables. No VAR_LENGTH/VAR_WIDTH: libsumo
-    1.28 files them under the person's type id in context results; the Scene uses
-    PERSON_SIZE instead."""
-    return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID, tc.VAR_VEHICLE]
-
-
-@dataclass
-class Agent:
-    """One perceived agent, world frame: footprint centre m, heading rad, velocity m/s."""
-
-    id: str
-    x: float
-    y: float
-    heading: float
-    vx: float
-    vy: float
-    length: float
-    width: float
-    mass: float
-    kind: int
-    dist: float = 0.0
-    lane: str = ""  # SUMO lane id ("" unknown)
-    on_road: float = -1.0  # persons: 1 road / crossing, 0 sidewalk, -1 unknown
 
 
 @dataclass
@@ -287,61 +246,14 @@ class Perception:
     def agents(self, ego: EgoState, t: float, keep: int | None = None
                ) -> tuple[list[Agent], int]:
         """Agents within the radius (world frame), nearest first (the first ``keep``, all
-        if None), and the count of all. A vehicle's lane-following velocity
-        (:meth:`_lane_velocity`) and a person's ``on_road`` are computed for the kept ones
-        only."""
+        if None), and the count of all (:func:`lexsumo.sumo.agents.read_agents`); keeps
+        the persons' positions (velocities) and the vehicles' lane occupancy (lane
+        choice)."""
         res = self.sumo.vehicle.getContextSubscriptionResults(self.ego_id) or {}
-        tc = self._tc
-        k_pos, k_class = tc.VAR_POSITION, tc.VAR_VEHICLECLASS
-        out: list[Agent] = []
-        lazy: dict[str, tuple] = {}  # vehicle id -> _lane_velocity's arguments
-        occ = self._occ = []
-        seen: dict[str, tuple[float, float, float]] = {}
-        for aid, r in res.items():
-            if aid == self.ego_id or k_pos not in r:
-                continue
-            px, py = r[k_pos][:2]
-            yaw = yaw_from_angle(r[tc.VAR_ANGLE])
-            c, s = math.cos(yaw), math.sin(yaw)
-            speed = r[tc.VAR_SPEED]
-            lane_id = r.get(tc.VAR_LANE_ID, "")
-            if k_class in r:  # a vehicle: front bumper -> centre (convert.centre_from_front)
-                length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
-                x, y = px - 0.5 * length * c, py - 0.5 * length * s
-                vx, vy = speed * c, speed * s
-                lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
-                occ.append((lane_id, r.get(tc.VAR_LANEPOSITION, 0.0), speed, length))
-                mass = MASS_BY_VCLASS.get(r[k_class], DEFAULT_MASS)
-                kind = KIND_VEHICLE
-            else:  # a person: position is the body centre
-                if r.get(tc.VAR_VEHICLE, ""):
-                    continue  # riding in a vehicle: not a pedestrian
-                x, y = px, py
-                prev = self._prev_person.get(aid)
-                if prev is not None and t - prev[0] > 1e-9:
-                    vx, vy = (x - prev[1]) / (t - prev[0]), (y - prev[2]) / (t - prev[0])
-                else:
-                    vx, vy = speed * c, speed * s
-                seen[aid] = (t, x, y)
-                length = width = PERSON_SIZE
-                mass, kind = PERSON_MASS, KIND_PEDESTRIAN
-            d = math.hypot(x - ego.x, y - ego.y)
-            out.append(Agent(aid, x, y, yaw, vx, vy, length, width, mass, kind, d, lane_id))
-        self._prev_person = seen
-        out.sort(key=lambda a: (a.dist, a.id))
-        n = len(out)
-        out = out if keep is None else out[:keep]
-        for a in out:
-            if a.kind == KIND_VEHICLE:
-                a.vx, a.vy = self._lane_velocity(*lazy[a.id])
-            else:
-                a.on_road = lanegraph.person_on_road(self.net, a.lane, np.array([a.x, a.y]))
+        out, n, self._prev_person, self._occ = read_agents(
+            res, self._tc, self.ego_id, ego, t, keep, self._prev_person, self.net,
+            self.horizon)
         return out, n
-
-    def _lane_velocity(self, lane_id: str, pos: float | None, speed: float,
-                       heading_vel: tuple[float, float]) -> tuple[float, float]:
-        """:func:`lexsumo.sumo.footprints.lane_velocity` over this Perception's horizon."""
-        return lane_velocity(self.net, self.horizon, lane_id, pos, speed, heading_vel)
 
     # ------------------------------------------------------------------ scene
     def perceive(self, ego: EgoState, t: float, extra: list[dict] | None = None) -> Perceived:

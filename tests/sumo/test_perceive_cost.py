@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from lexsumo.driving.scene import KIND_VEHICLE
+from lexsumo.sumo.footprints import lane_velocity
 from lexsumo.sumo.network import LaneGeom
 from lexsumo.sumo.perceive import Perception
 from lexsumo.sumo.polyline import _point_seg_dist, project
@@ -80,7 +81,7 @@ def test_lane_velocity_same_as_per_point():
         pos = float(rng.uniform(-1.0, length + 5.0))
         speed = float(rng.choice([0.0, 0.3, rng.uniform(0.5, 20.0)]))
         hv = (float(rng.normal()), float(rng.normal()))
-        assert (Perception._lane_velocity(me, lane, pos, speed, hv)
+        assert (lane_velocity(me.net, me.horizon, lane, pos, speed, hv)
                 == _lane_velocity_ref(net, 1.5, lane, pos, speed, hv))
 
 

@@ -13,9 +13,8 @@ import pytest
 
 from lexsumo.driving.scene import KIND_PEDESTRIAN, KIND_VEHICLE
 from lexsumo.sumo import lanes
-from lexsumo.sumo.footprints import FOLLOW_GAP, followers_keep_distance
+from lexsumo.sumo.footprints import FOLLOW_GAP, followers_keep_distance, lane_velocity
 from lexsumo.sumo.network import load_network
-from lexsumo.sumo.perceive import Perception
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -55,14 +54,14 @@ def test_a_vehicle_is_predicted_along_its_lane_not_its_heading():
     lane = net.lanes[k]
     me = SimpleNamespace(net=net, horizon=1.5)
     pos, v = 0.3 * float(lane.s[-1]), 8.0
-    got = Perception._lane_velocity(me, lane.id, pos, v, (v, 0.0))
+    got = lane_velocity(me.net, me.horizon, lane.id, pos, v, (v, 0.0))
     assert np.hypot(*got) == pytest.approx(v)
     p0 = np.array([np.interp(pos, lane.s, lane.shape[:, i]) for i in (0, 1)])
     p1 = np.array([np.interp(pos + v * 1.5, lane.s, lane.shape[:, i]) for i in (0, 1)])
     chord = (p1 - p0) / np.linalg.norm(p1 - p0)
     np.testing.assert_allclose(np.asarray(got) / v, chord, atol=1e-9)
-    assert Perception._lane_velocity(me, "no-such-lane", pos, v, (1.0, 2.0)) == (1.0, 2.0)
-    assert Perception._lane_velocity(me, lane.id, pos, 0.2, (0.2, 0.0)) == (0.2, 0.0)
+    assert lane_velocity(me.net, me.horizon, "no-such-lane", pos, v, (1.0, 2.0)) == (1.0, 2.0)
+    assert lane_velocity(me.net, me.horizon, lane.id, pos, 0.2, (0.2, 0.0)) == (0.2, 0.0)
 
 
 class _FakeSumo:
