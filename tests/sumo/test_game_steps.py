@@ -16,12 +16,14 @@ from lexsumo.bench import cities
 pytestmark = pytest.mark.sumo
 
 # (network, SUMO step s (0: the configuration's own), duration s). Measured 2026-12-16 and
-# not here, because they miss a target: at 1 s A10KW 0.57x (this 40 s window),
-# fokr_bs_demo 0.88x, grid6 2.5 % off the drivable area (0.89x from t = 0); at their own
-# step cross (0.2 s) 0.76x, bs3d (0.2 s) 0.87x, fokr_bs_demo (0.05 s) 0.69x with a
-# collision and 8 % off, A10KW (0.5 s) 2.5 % off. docs/SUMO.md has the bench figures.
-CASES = [(net, 1.0, 40.0) for net in ("fkk_in", "cross", "square", "corridor", "bs3d")] + [
-    (net, 0.0, 20.0) for net in ("fkk_in", "square", "corridor", "grid6")]
+# not here, because they miss a target: at 1 s fokr_bs_demo 0.88x (SUMO's driver takes
+# the shorter queue on the next 15 m edge, which the speed-gain choice does not see); at
+# their own step cross (0.2 s) 0.74x (SUMO's driver turns right at ~9 m/s, the
+# anticipatory limit slows the ego to 5), bs3d (0.2 s) 0.87x, fokr_bs_demo (0.05 s) 0.76x.
+# docs/SUMO.md has the bench figures.
+CASES = [(net, 1.0, 40.0) for net in ("fkk_in", "cross", "square", "corridor", "bs3d",
+                                      "A10KW", "grid6")] + [
+    (net, 0.0, 20.0) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW")]
 
 
 def _missed(row: dict) -> list[str]:
