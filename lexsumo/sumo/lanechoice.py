@@ -39,6 +39,7 @@ HOLD = 3.0  # s a choice is kept at least
 MIN_GAP = 2.5  # m, a standing queue's gap (SUMO's default minGap)
 CLOSE_TIME = 4.0  # s to close the gap to a leader (the expected-speed estimate)
 ROOM_AHEAD = 20.0  # m of the edge that must remain ahead of the ego to start a change
+DONE_LAT = 0.5  # m from the target lane's centre at which the change is done
 SIDE_GAP = 2.0  # m of free lane needed beside the ego (plus 0.5 s at the agent's speed)
 
 
@@ -81,17 +82,22 @@ class SpeedGain:
         return out
 
     def update(self, t: float, lane: str, pos: float, v: float, ego_len: float,
-               levels: dict[str, float], occ: list[tuple[str, float, float, float]]) -> bool:
+               levels: dict[str, float], occ: list[tuple[str, float, float, float]],
+               lat: float = 0.0) -> bool:
         """Update the choice at time ``t`` (s) for the ego on SUMO lane ``lane`` at ``pos``
-        m (front bumper) with speed ``v`` m/s; ``levels`` :func:`best_lane_ok`'s,
-        ``occ`` the vehicles near the ego as (lane id, lane position m of the front,
-        speed m/s, length m). Returns whether the choice changed."""
+        m (front bumper) and ``lat`` m from its centre, with speed ``v`` m/s; ``levels``
+        :func:`best_lane_ok`'s, ``occ`` the vehicles near the ego as (lane id, lane
+        position m of the front, speed m/s, length m). Returns whether the choice changed.
+        The change is done once the ego is within ``DONE_LAT`` of the target's centre: SUMO
+        maps it onto the target lane half-way, and dropping the choice there left the ego
+        between two lanes behind the old queue (bs3d at 0.5 s)."""
         before = self.target
         k = self.net.lane_index.get(lane)
         if k is None or self.net.lanes[k].internal:
             return False  # on a junction: keep the choice
         if self.target is not None:
-            if lane == self.target or levels.get(self.target) != LANE_ROUTE:
+            done = lane == self.target and abs(lat) < DONE_LAT
+            if done or levels.get(self.target) != LANE_ROUTE:
                 self._drop()
             elif t - self._since >= HOLD:
                 lanes = self._lanes(lane, pos, v, ego_len, occ, [self.target])

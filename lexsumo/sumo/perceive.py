@@ -55,7 +55,7 @@ JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and p
 # Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
 # exits: no motion from standstill stayed on the drivable area, the ego stood for good)
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
-SIGHT_DECEL = 4.5  # m/s², the braking that sets the speed on sight (``v_sight``)
+SIGHT_DECEL = 6.0  # m/s², the braking that sets the speed on sight (``v_sight``): a_min
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
@@ -313,10 +313,11 @@ class Perception:
         try:
             lane = self.sumo.vehicle.getLaneID(self.ego_id)
             pos = float(self.sumo.vehicle.getLanePosition(self.ego_id))
+            lat = float(self.sumo.vehicle.getLateralLanePosition(self.ego_id))
         except Exception:  # noqa: BLE001 - off the road network
             return False
         return self.lane_choice.update(t, lane, pos, ego.v, self.ego_size[0], self._best,
-                                       self._occ)
+                                       self._occ, lat)
 
     def keep_followers(self, scene: Scene) -> Scene:
         """``scene`` with its followers' predictions capped (:func:`followers_keep_distance`),

@@ -47,8 +47,11 @@ def test_changes_to_the_shorter_queue_after_the_gain_persists():
     lv = sg.levels(LEVELS)
     assert lv == {"e_0": LANE_SLOW, "e_1": LANE_ROUTE}
     assert LEVELS == {"e_0": LANE_ROUTE, "e_1": LANE_ROUTE}  # not modified in place
-    # in the target lane: done, the levels are SUMO's again
-    assert sg.update(PERSIST + 0.5, "e_1", 52.0, 8.0, 5.0, LEVELS, QUEUE_0 + QUEUE_1)
+    # mapped onto the target lane half-way (1.4 m off its centre): not done yet
+    assert not sg.update(PERSIST + 0.5, "e_1", 52.0, 8.0, 5.0, LEVELS, QUEUE_0 + QUEUE_1,
+                         -1.4)
+    # near the target's centre: done, the levels are SUMO's again
+    assert sg.update(PERSIST + 1.0, "e_1", 54.0, 8.0, 5.0, LEVELS, QUEUE_0 + QUEUE_1, 0.2)
     assert sg.target is None and sg.levels(LEVELS) == LEVELS
 
 
