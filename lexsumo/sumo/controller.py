@@ -1,13 +1,12 @@
 """EgoController: lexsumo drives one vehicle inside any libsumo/traci loop.
 
-Usage in the user's own loop (libsumo or traci): docs/PLUGIN.md.
-
-``step()`` must be called once after every ``simulationStep()``. At time ``t`` it
-perceives the SUMO state (Scene in the ego's local frame), plans, integrates the
-plan's inputs over one SUMO step with lexsumo's bicycle model and commands the pose
-for ``t + dt`` with ``vehicle.moveToXY`` (applied by SUMO during the next step),
-plus the speed so that followers react. The ego's continuous state is lexsumo's;
-SUMO's read-back (which SUMO recomputes from the jump and clips) is never used.
+Usage in the user's own loop (libsumo or traci): docs/PLUGIN.md. ``step()`` must be
+called once after every ``simulationStep()``. At time ``t`` it perceives the SUMO state
+(Scene in the ego's local frame), plans, integrates the plan's inputs over one SUMO
+step with lexsumo's bicycle model and commands the pose for ``t + dt`` with
+``vehicle.moveToXY`` (applied by SUMO during the next step), plus the speed so that
+followers react. The ego's continuous state is lexsumo's; SUMO's read-back (which SUMO
+recomputes from the jump and clips) is never used.
 
 Schedule (SUMO step ``dt``, planner step ``planner.dt``, independent):
 
@@ -40,9 +39,7 @@ made). Faults raise :class:`EgoFault` with ``reason`` in ``{"ego_removed",
 "teleported", "off_route"}``; arrival at the route's end sets ``finished`` and
 ``end_reason = "arrived"``. In sumo-gui (traci) :mod:`lexsumo.sumo.gui` shows the plans.
 
-Modules: ``egolink`` (vType, takeover, commands, faults, route extension), ``perceive``
-(Scene), ``signals`` (red lights), ``observer`` (``sumo`` method, records), ``convert``
-(poses, frames, schedule), ``gui``.
+Modules: docs/SUMO.md (``egolink``, ``perceive``, ``signals``, ``observer``, ``convert``).
 """
 
 from __future__ import annotations

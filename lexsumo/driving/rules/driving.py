@@ -167,10 +167,12 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
     footprint corner's lateral offset in the lane's frame at the segment nearest the
     ego centre (exact on straight lanes), ``over`` the distance beyond the lane's
     ends. Oncoming lanes (``lane_ok = 0``) and off-road count as outside. ``exact``
-    (traffic rulebook): ``max(0, d_c - w/2)`` with ``d_c`` the corner's distance to the
-    lane's polyline, exact on curves too (the centre's segment frame put the rear corner
-    of a car in a 10 m-radius ramp 0.2 m "outside" a lane it was inside, and no motion
-    from standstill was allowed: A10KW at 1 s). ``areas``
+    (traffic rulebook): a corner is also inside where ``max(0, d_c - w/2)``, ``d_c`` its
+    distance to the lane's polyline, says so (the smaller of the two per corner): the
+    centre's segment frame put the rear corner of a car in a 10 m-radius ramp 0.2 m
+    "outside" a lane it was inside, and no motion from standstill was allowed (A10KW at
+    1 s); the polyline distance alone is strict at kinked joints and lane ends, and
+    stranded grid6's egos in its acute junctions (4.7 and 11.7 % off). ``areas``
     (traffic rulebook): a corner inside one of the Scene's junction polygons
     (``scene.area_xy``) is inside, outside them its distance to the nearest counts if
     smaller (``geometry.outside_areas``).
@@ -185,18 +187,17 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
         ok = scene.lane_mask & (scene.lane_ok > 0.5)
         if exact or areas:
             cs = corners(states, ego_length, ego_width)  # (K, 4, 2)
+        _, lat, theta, over = lane
+        rel = states[:, 2:3] - theta  # (K, L)
+        e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
+             + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
+        out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
+        out = out + over[:, :, None]
+        o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
         if exact:
             d = polyline_distance(cs, scene.lane_xy, ok)  # (K, 4, L)
             out = jnp.maximum(0.0, d - 0.5 * scene.lane_width)
-            o = jnp.min(jnp.where(ok, out, BIG), axis=-1)  # (K, 4)
-        else:
-            _, lat, theta, over = lane
-            rel = states[:, 2:3] - theta  # (K, L)
-            e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
-                 + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
-            out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
-            out = out + over[:, :, None]
-            o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
+            o = jnp.minimum(o, jnp.min(jnp.where(ok, out, BIG), axis=-1))  # (K, 4)
         if areas:
             o = jnp.minimum(o, outside_areas(cs, scene.area_xy, scene.area_mask))
         return jnp.sum(o * o)
