@@ -199,8 +199,9 @@ class EgoController:
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
                                      self.vclass, (self.length, self.width),
                                      float(getattr(cfg, "horizon", 1.5)))
-        # the traffic rulebook's traffic_light rule has the stop lines: no extra wall
-        self.perception.stop_walls = "traffic_light" not in self.rule_names
+        self.perception.stop_walls = "traffic_light" not in self.rule_names  # paper: walls
+        self.perception.areas = any(r.get("name") == "drivable_area" and r.get("areas")
+                                    for r in getattr(cfg, "rule_specs", ()))
         if not self.observe and "route_lane" in self.rule_names:  # speed-gain lane choice
             self.perception.lane_choice = SpeedGain(self.net)
         self.perception.subscribe()

@@ -36,6 +36,7 @@ from lexsumo.driving.scene import (
     MAX_LANES,
     EgoState,
     Scene,
+    area_polygon,
     traffic_fields,
     vec_world_to_local,
     world_to_local,
@@ -92,6 +93,7 @@ class Perception:
         self.ok_lanes = net.route_lanes(route.edges, strict=True)
         self._route_profile()
         self.stop_walls = True  # pass the controller's red-light walls (paper rulebook)
+        self.areas = False  # junction polygons in the Scene (a rule with areas=True reads them)
         self.ego_size = ego_size  # m, (length, width): SUMO's vType's
         self.horizon = horizon  # s, the planner's: agents are predicted over it
         self._tls_cache: dict = {}
@@ -226,8 +228,9 @@ class Perception:
         c["on_route"] = ~np.isnan(c["s0"])
         # the paved polygons of the route's junctions within the lane window, nearest first
         near = [(max(s0 - s_now, s_now - s1, 0.0), jid) for jid, (s0, s1) in self._areas
-                if s1 >= s_now - back and s0 <= s_now + fwd]
-        c["areas"] = [self.net.junction_shapes[jid] for _, jid in sorted(near)[:MAX_AREAS]]
+                if self.areas and s1 >= s_now - back and s0 <= s_now + fwd]
+        c["areas"] = [area_polygon(self.net.junction_shapes[jid])
+                      for _, jid in sorted(near)[:MAX_AREAS]]
         self._lane_cache_xy, self._lane_cache = xy.copy(), c
         return c
 

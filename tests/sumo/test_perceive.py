@@ -98,3 +98,15 @@ def test_red_light_binds_every_approach_lane_and_lane_ok(red_approach):
         assert scene.lane_ok[row] == pytest.approx(expect), lid
         checked += 1
     assert checked == n_lanes
+
+
+def test_junction_polygons_only_when_asked_for(red_approach):
+    v = red_approach
+    per, ego = _perception(v)
+    t = libsumo.simulation.getTime()
+    assert not per.perceive(ego, t).scene.area_mask.any()  # off by default
+    per.areas, per._lane_cache_xy = True, None  # as the controller sets it; query again
+    scene = per.perceive(ego, t).scene
+    assert scene.area_mask.any()  # the junction of the red light ahead
+    poly = scene.area_xy[int(np.argmax(scene.area_mask))]
+    assert np.hypot(poly[:, 0], poly[:, 1]).min() < 60.0  # within the lane window
