@@ -192,7 +192,12 @@ def _as_bounds(n: int, lo: Any, hi: Any) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _as_x0(n: int, x0: Any, max_rows: int = 1) -> np.ndarray:
+    """``x0`` as ``(n,)`` or ``(m, n)`` with ``m <= max_rows``; one row ``(1, n)`` is
+    ``(n,)`` (a 1-start planner passed its one start as a row, was refused, and every
+    plan fell back to braking)."""
     a = np.asarray(x0, dtype=np.float64)
+    if a.shape == (1, n):
+        a = a[0]
     ok = a.shape == (n,) or (max_rows > 1 and a.ndim == 2 and a.shape[1] == n
                              and 1 <= a.shape[0] <= max_rows)
     if not ok:

@@ -93,6 +93,16 @@ def test_plan_contract_and_determinism(planner: Planner) -> None:
     np.testing.assert_allclose(a.states[0], [0.0, 0.0, 0.0, float(scene.ego_v)])
 
 
+def test_one_start_is_solved_not_a_fallback() -> None:
+    """One start is the brake row of build_starts; the solver took it as a row (1, n)
+    and refused it, so every 1-start plan was the braking fallback."""
+    one = Planner(PlannerConfig.from_dict({**FAST, "starts": 1}))
+    plan = one.plan(_scene(0))
+    assert not plan.fallback, plan.reason
+    assert plan.iterations > 0 and plan.rank == one.rank(plan.violations)
+    assert np.max(plan.u[:, 0]) > one.config.vehicle.a_min  # free road: not braking
+
+
 def test_agents_coming_and_going_never_recompile(planner: Planner) -> None:
     planner.plan(_scene(1))
     traces = planner.solver.n_traces
