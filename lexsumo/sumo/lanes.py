@@ -114,18 +114,56 @@ def _line_row(lane: Any, active: bool) -> dict:
             "half_width": 0.5 * lane.width, "active": float(active)}
 
 
-def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any) -> list[dict]:
+def ego_lane(sumo: Any, ego_id: str) -> str:
+    """SUMO's lane of the ego ("" off the road network)."""
+    try:
+        return str(sumo.vehicle.getLaneID(ego_id))
+    except Exception:  # noqa: BLE001 - off the road network
+        return ""
+
+
+def own_continuations(net: NetworkGeometry, cur: str, best: dict[str, float]) -> set[str]:
+    """Ids of the internal lanes the ego's current lane ``cur`` leads to when the route
+    does not continue from it (``best``: :func:`best_lane_ok`); empty otherwise."""
+    if not cur or cur.startswith(":") or best.get(cur, LANE_ROUTE) == LANE_ROUTE:
+        return set()
+    return {via for via, froms in net.via_from.items() if cur in froms}
+
+
+def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any,
+                  front: np.ndarray | None = None, waived: set[str] | None = None
+                  ) -> list[dict]:
     """Always-active stop lines at the end of each Scene lane to leave (``levels`` the
     Scene's ``lane_ok``, ``LANE_LEAVE``): an ego that found no gap to change lanes stops
     before its lane ends, as SUMO's driver waits there, instead of meeting the end (or
-    the queue before it) at speed and swerving off the road (A10KW's ramp at 0.1 s)."""
+    the queue before it) at speed and swerving off the road (A10KW's ramp at 0.1 s).
+    Given the ego's ``front (2,)`` (world m, at takeover), a line it is already past is
+    added to ``waived`` (the lane ids kept by the caller) and left out from then on: SUMO
+    inserted A10KW's ego with its front past the end of an exit lane, and the line held
+    it there for the whole run (SUMO's driver changes lanes standing; the planner
+    cannot). Later, an overshoot at 1 s steps keeps its line (dropped, the ego drove
+    into a ramp's merge and stood there)."""
     out = []
     for lid, level in zip(lane_ids, levels, strict=False):
         k = net.lane_index.get(lid)
-        if k is None or abs(float(level) - LANE_LEAVE) > 1e-9 or net.lanes[k].internal:
+        if (k is None or abs(float(level) - LANE_LEAVE) > 1e-9 or net.lanes[k].internal
+                or (waived is not None and lid in waived)):
             continue
-        out.append(_line_row(net.lanes[k], True))
+        row = _line_row(net.lanes[k], True)
+        if front is not None and waived is not None and _over(row, front):
+            waived.add(lid)
+            continue
+        out.append(row)
     return out
+
+
+def _over(row: dict, front: np.ndarray, reach: float = 5.0) -> bool:
+    """Whether ``front (2,)`` is at most ``reach`` m past the stop line ``row``, within its
+    lane's width (a line further ahead along a curved lane can project behind)."""
+    c, s = math.cos(row["heading"]), math.sin(row["heading"])
+    d = front - row["xy"]
+    along, lat = float(d[0] * c + d[1] * s), float(-d[0] * s + d[1] * c)
+    return 0.0 <= along <= reach and abs(lat) <= row["half_width"]
 
 
 def _past(rows: list[dict], front: np.ndarray) -> float:

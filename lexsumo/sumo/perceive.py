@@ -110,6 +110,7 @@ class Perception:
         # braking hard, swerved into the next lane (a collision)
         self.v_sight = math.sqrt(2.0 * SIGHT_DECEL * max(self.radius - ego_size[0] - 1.0, 1.0))
         self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
+        self._waived: set[str] | None = None  # lane-end lines passed at takeover
         self._occ: list[tuple[str, float, float, float]] = []  # vehicles: lane, pos, v, len
         tc = sumo.constants
         self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
@@ -174,14 +175,24 @@ class Perception:
         if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
             return self._lane_cache
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
+        best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
         # junction-internal lanes off the route (turns of other approaches) overlap the
-        # ego's path with turning speed limits and crowd out real lanes: leave them out
+        # ego's path with turning speed limits and crowd out real lanes: leave them out,
+        # except where the ego's own lane leads when the route does not continue from it
+        # (SUMO inserted A10KW's ego at the end of an exit lane: the merge onto the route
+        # lane crosses the exit's internal lane)
+        cur = lanegraph.ego_lane(self.sumo, self.ego_id)
+        own = lanegraph.own_continuations(self.net, cur, best)
         ok, lanes = self.ok_lanes, self.net.lanes
-        keep = [k for k, i in enumerate(idx.tolist()) if i in ok or not lanes[i].internal]
+        keep = [k for k, i in enumerate(idx.tolist())
+                if i in ok or not lanes[i].internal or lanes[i].id in own or lanes[i].id == cur]
         idx, dist = idx[keep], dist[keep]
-        # route lanes (incl. the junction's internal lanes) first, then by distance (to
-        # 0.1 m: np.round, as round() of a numpy float)
-        off = [i not in ok for i in idx.tolist()]
+        # route lanes (incl. the junction's internal lanes) and the ego's own lane first,
+        # then by distance (to 0.1 m: np.round, as round() of a numpy float). The
+        # ego's own lane is kept when the route does not continue from it: on A10KW's
+        # 4-lane motorway SUMO inserted the ego on the exit lane, the route lanes filled
+        # the MAX_LANES rows, and the ego stood outside every Scene lane (rank 1)
+        off = [i not in ok and lanes[i].id != cur for i in idx.tolist()]
         near = np.round(dist, 1).tolist()
         order = sorted(range(len(idx)), key=lambda k: (off[k], near[k]))[:MAX_LANES]
         L = MAX_LANES
@@ -189,7 +200,6 @@ class Perception:
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
              "ids": [], "s0": np.full(L, np.nan), "s1": np.full(L, np.nan)}
         s_now = self.route._last_s
-        best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
         # lanes of a route edge ahead that the route does not continue from (a widening:
         # cross's 1 -> 3 lanes) are drivable lanes to leave; undrivable, the ego braked
         # before them, then drove on into one and stood at its end for 45 s (cross at 1 s)
@@ -208,10 +218,15 @@ class Perception:
             ends = np.array([ln.shape[-1] for ln in rows])
             fwd_runs = np.where(meets(ends, starts), JOINT_RUN, 0.0)
             back_runs = np.where(meets(starts, ends), JOINT_RUN, 0.0)
-            last = self.route.edges[-1]  # the route ends here: a straight run-out
+            # the route ends here: a straight run-out; it starts here: a straight run-in
+            # (fokr_bs_demo's ego was inserted at 16.5 m/s with its front at its first
+            # edge's start: every corner behind it was off the drivable area, the left
+            # lanes started 1.3 m sooner, and the rank-1 plan swerved three lanes left,
+            # off its route, and stood in the junction for 50 s)
+            first, last = self.route.edges[0], self.route.edges[-1]
             key = tuple((int(idx[k]), fwd + LANE_BACK if ln.edge == last else float(f),
-                         float(b)) for k, ln, f, b in zip(order, rows, fwd_runs, back_runs,
-                                                          strict=True))
+                         LANE_BACK if ln.edge == first else float(b))
+                        for k, ln, f, b in zip(order, rows, fwd_runs, back_runs, strict=True))
             c["xy"][:len(rows)] = lane_windows(*self._padded(key), xy, back, fwd, LANE_POINTS)
         for row, (k, lane) in enumerate(zip(order, rows, strict=True)):
             # a junction's internal lanes lie inside its paved polygon (the Scene has no
@@ -219,7 +234,8 @@ class Perception:
             # motion from standstill leave the drivable area
             c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
             c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes
-                                    else LANE_LEAVE if lane.edge in ahead else 0.0)
+                                    else LANE_LEAVE if lane.edge in ahead or lane.id in own
+                                    else 0.0)
             c["speed"][row] = min(lane.speed, self.v_sight)
             c["mask"][row] = True
             c["ids"].append(lane.id)
@@ -338,7 +354,11 @@ class Perception:
         stops = lanegraph.stop_line_rows(self.sumo, self.net, self.ego_id, self.route.edges,
                                          ego.v, self.radius, self._tls_cache, front,
                                          self._tls_memory)
-        stops += lanegraph.lane_end_rows(self.net, self._lane_cache["ids"], self._lane_cache["ok"])
+        first = self._waived is None
+        if first:
+            self._waived = set()
+        stops += lanegraph.lane_end_rows(self.net, self._lane_cache["ids"], self._lane_cache["ok"],
+                                         front if first else None, self._waived)
         vehicles = {a.id: (a.lane, a.x, a.y, math.hypot(a.vx, a.vy), a.length)
                     for a in agents if a.kind == KIND_VEHICLE}
         zones = lanegraph.yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,

@@ -69,3 +69,41 @@ def test_split_turns_use_the_whole_internal_chain():
     assert math.isinf(grid.turn_radius("A0B0", "B0B1", run_up))
     assert grid.turn_radius("A0B0", "B0B1", curve) == pytest.approx(
         grid.lanes[grid.lane_index[curve]].length / grid.turn("A0B0", "B0B1"))
+
+
+def test_a_lane_end_line_the_ego_was_inserted_over_is_waived_later_ones_bind():
+    """SUMO inserted A10KW's ego with its front past the end line of an exit lane: that
+    line is waived for the run; a line ahead binds, and one passed later still does."""
+    import numpy as np
+
+    from lexsumo.driving.scene import LANE_LEAVE
+
+    net = load_network(ROOT / "networks" / "junction" / "junction.net.xml")
+    lane = next(ln for ln in net.lanes if not ln.internal and "passenger" in ln.allowed
+                and ln.length > 20.0)
+    end, prev = lane.shape[-1], lane.shape[-2]
+    u = (end - prev) / np.hypot(*(end - prev))
+    waived: set[str] = set()
+    over = end - 0.2 * u  # 0.8 m past the line (1 m before the end)
+    assert lanes.lane_end_rows(net, [lane.id], [LANE_LEAVE], over, waived) == []
+    assert waived == {lane.id}
+    assert lanes.lane_end_rows(net, [lane.id], [LANE_LEAVE], None, waived) == []
+    ahead: set[str] = set()
+    rows = lanes.lane_end_rows(net, [lane.id], [LANE_LEAVE], end - 10.0 * u, ahead)
+    assert len(rows) == 1 and ahead == set()
+    # beside the line (another lane's width away) nothing is waived
+    side = end - 0.2 * u + 5.0 * np.array([-u[1], u[0]])
+    assert len(lanes.lane_end_rows(net, [lane.id], [LANE_LEAVE], side, ahead)) == 1
+    # a route lane (not to leave) has no end line
+    assert lanes.lane_end_rows(net, [lane.id], [1.0], None, set()) == []
+
+
+def test_own_continuations_only_off_the_route():
+    from lexsumo.driving.scene import LANE_LEAVE, LANE_ROUTE
+
+    net = load_network(ROOT / "networks" / "junction" / "junction.net.xml")
+    via, froms = next(iter(net.via_from.items()))
+    cur = sorted(froms)[0]
+    assert via in lanes.own_continuations(net, cur, {cur: LANE_LEAVE})
+    assert lanes.own_continuations(net, cur, {cur: LANE_ROUTE}) == set()
+    assert lanes.own_continuations(net, via, {}) == set()  # on a junction already
