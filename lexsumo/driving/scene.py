@@ -44,6 +44,9 @@ LANE_SLOW = 0.7
 LANE_LEAVE = 0.6
 LANE_DRIVABLE = 0.5  # threshold: drivable
 LANE_PREFERRED = 0.9  # threshold: a route lane
+#: m/s², the lateral acceleration a comfortable driver keeps to: the ``curve_speed`` rule's
+#: default and the anticipatory turn limit of SUMO routes (``v <= sqrt(a R)``)
+A_LAT_COMFORT = 3.0
 
 ON_ROAD_UNKNOWN = -1.0  # agent_on_road: decide by distance to the lanes (paper)
 

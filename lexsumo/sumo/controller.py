@@ -377,7 +377,7 @@ class EgoController:
             rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau))
         xy = np.array([cur.x, cur.y])
         s_sub, _ = self.route.project(xy)
-        lw = self.perception._lanes_world(xy)
+        lw = self.perception._lanes_world(xy, cur.yaw)
         return sub._replace(lane_xy=world_to_local(cur, lw["xy"]) * lw["mask"][:, None, None],
                             lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
                             lane_speed=self.perception.route_speed(lw, s_sub),

@@ -18,12 +18,16 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo.driving.scene import A_LAT_COMFORT
 from lexsumo.sumo.polyline import _point_seg_dist
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
 # anticipatory speed profile along a route (RoutePath.speed_profile)
-A_LAT_MAX = 2.5  # m/s², comfortable lateral acceleration in a junction turn: v <= sqrt(a R)
+# m/s², lateral acceleration in a junction turn: v <= sqrt(a R); the curve_speed rule's
+# (2.5 held cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver
+# turned at 10)
+A_LAT_MAX = A_LAT_COMFORT
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
 
 _CACHE: dict[tuple[str, float], NetworkGeometry] = {}

@@ -111,6 +111,7 @@ class Perception:
         self.v_sight = math.sqrt(2.0 * SIGHT_DECEL * max(self.radius - ego_size[0] - 1.0, 1.0))
         self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
         self._waived: set[str] | None = None  # lane-end lines passed at takeover
+        self._yaw = 0.0  # rad, the ego's heading at the last perception
         self._occ: list[tuple[str, float, float, float]] = []  # vehicles: lane, pos, v, len
         tc = sumo.constants
         self._veh_vars, self._per_vars = vehicle_vars(tc), person_vars(tc)
@@ -170,10 +171,9 @@ class Perception:
         return speed
 
     # ------------------------------------------------------------------ lanes
-    def _lanes_world(self, xy: np.ndarray) -> dict:
-        """Padded world-frame lane arrays near ``xy`` (cached until the ego moved 2 m)."""
-        if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
-            return self._lane_cache
+    def _select_lanes(self, xy: np.ndarray, yaw: float) -> tuple[np.ndarray, list[int], set[str]]:
+        """Candidate lane indices near ``xy``, the at most ``MAX_LANES`` of them for the
+        Scene in row order, and the ids of the ego's own continuations; sets ``_best``."""
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
         # junction-internal lanes off the route (turns of other approaches) overlap the
@@ -193,8 +193,24 @@ class Perception:
         # 4-lane motorway SUMO inserted the ego on the exit lane, the route lanes filled
         # the MAX_LANES rows, and the ego stood outside every Scene lane (rank 1)
         off = [i not in ok and lanes[i].id != cur for i in idx.tolist()]
+        # a lane that ends behind the ego's rear bumper covers no part of it: after the
+        # lanes ahead (on fokr_bs_demo's 4-lane roads the junction's internal lanes just
+        # passed filled the rows, the Scene ended 14 m ahead, and the ego braked from
+        # 12 to 2.5 m/s on a free road at every junction)
+        h = np.array([math.cos(yaw), math.sin(yaw)])
+        rear = -0.5 * self.ego_size[0]
+        behind = [float(np.max((lanes[i].shape - xy) @ h)) < rear for i in idx.tolist()]
         near = np.round(dist, 1).tolist()
-        order = sorted(range(len(idx)), key=lambda k: (off[k], near[k]))[:MAX_LANES]
+        order = sorted(range(len(idx)), key=lambda k: (off[k], behind[k], near[k]))[:MAX_LANES]
+        return idx, order, own
+
+    def _lanes_world(self, xy: np.ndarray, yaw: float | None = None) -> dict:
+        """Padded world-frame lane arrays near ``xy`` (cached until the ego moved 2 m);
+        ``yaw`` rad the ego's heading (default: at the last perception)."""
+        if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
+            return self._lane_cache
+        idx, order, own = self._select_lanes(xy, self._yaw if yaw is None else yaw)
+        best = self._best
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),
@@ -289,7 +305,7 @@ class Perception:
         xy = np.array([ego.x, ego.y])
         s_ego, lat = self.route.project(xy)
         extra = [e for e in (extra or []) if self.stop_walls]
-        self._v = ego.v
+        self._v, self._yaw = ego.v, ego.yaw
         agents, n = self.agents(ego, t, MAX_AGENTS - len(extra))
         if self.lane_choice is not None and self._choose(t, ego):
             self._lane_cache_xy = None  # the lane levels changed: query again

@@ -23,7 +23,13 @@ from lexsumo.driving.rules.geometry import (
     polyline_distance,
     split_rule,
 )
-from lexsumo.driving.scene import KIND_VEHICLE, LANE_DRIVABLE, LANE_PREFERRED, LANE_USABLE
+from lexsumo.driving.scene import (
+    A_LAT_COMFORT,
+    KIND_VEHICLE,
+    LANE_DRIVABLE,
+    LANE_PREFERRED,
+    LANE_USABLE,
+)
 
 
 def _front(states: Any, ego_length: float) -> Any:
@@ -140,7 +146,7 @@ def _yaw_rate(states: Any, times: Any) -> Any:
     return jnp.diff(yaw) / jnp.maximum(jnp.diff(t), 1e-6)
 
 
-def curve_speed(a_lat_max: float = 3.0) -> RuleFn:
+def curve_speed(a_lat_max: float = A_LAT_COMFORT) -> RuleFn:
     """Lateral acceleration ``v²κ = v·ψ'`` within ``a_lat_max`` m/s² on every curve.
 
     ``Σ_k max(0, |v_k ψ'_k| - a_lat_max)^2`` ((m/s²)²), ψ' by finite differences.
