@@ -217,3 +217,18 @@ def test_exact_corner_distance_on_a_curved_lane():
     assert float(exact(off, t, scene)) > 0.0
     with pytest.raises(ValueError, match="exact"):
         get_rule("drivable_area", exact="yes")
+
+
+def test_drivable_margin_counts_a_corner_on_the_marking_as_inside():
+    scene = make_scene(_lanes(1), [], (60, 0), 5.0)  # one 3.2 m lane on y = 0
+    for exact in (False, True):
+        strict = _rule("drivable_area", exact=exact, ego_length=4.5, ego_width=1.8)
+        marking = _rule("drivable_area", exact=exact, ego_length=4.5, ego_width=1.8,
+                        margin=0.1)
+        on_line, t = _straight(5.0, y=0.75)  # left corners 0.05 m beyond the lane's edge
+        assert float(strict(on_line, t, scene)) > 0.0
+        assert float(marking(on_line, t, scene)) == 0.0
+        beyond, _ = _straight(5.0, y=0.9)  # 0.2 m beyond: still outside
+        assert float(marking(beyond, t, scene)) > 0.0
+    with pytest.raises(ValueError, match="margin"):
+        get_rule("drivable_area", margin=-0.1)

@@ -15,36 +15,41 @@ from lexsumo.bench import cities
 
 pytestmark = pytest.mark.sumo
 
-# (network, SUMO step s (0: the configuration's own), duration s). Measured 2026-12-16 and
-# not here, because they miss a target: at 1 s fokr_bs_demo 0.88x (SUMO's driver takes
-# the shorter queue on the next 15 m edge, which the speed-gain choice does not see); at
-# their own step cross (0.2 s) 0.74x (SUMO's driver turns right at ~9 m/s, the
-# anticipatory limit slows the ego to 5), bs3d (0.2 s) 0.87x, fokr_bs_demo (0.05 s) 0.76x.
+# (network, SUMO step s (0: the configuration's own), duration s, distance floor). At 1 s
+# the 0.9x. At their own step three cases drive slower than SUMO's driver without
+# stopping, for reasons a rulebook driver keeps (measured 2026-12-16): cross (0.2 s)
+# 0.77x (SUMO's driver drives 15.2 m/s on the 13.9 m/s road and turns right at 10 m/s,
+# 7 m/s² by the turn's radius; the ego keeps the limit and the curve_speed rule's
+# 3 m/s²), bs3d (0.2 s) 0.86x (both queue at a light; SUMO's driver changed into the
+# shorter queue), fokr_bs_demo (0.05 s) 0.88x (SUMO's driver at 16.5 m/s on 13.9):
+# their floor is 0.75x (no stall). Not here: fokr_bs_demo at 1 s, 0.897x (both stand
+# in the same jam for 26 of the 40 s, SUMO's driver 7 m further in the next lane).
 # docs/SUMO.md has the bench figures.
-CASES = [(net, 1.0, 40.0) for net in ("fkk_in", "cross", "square", "corridor", "bs3d",
-                                      "A10KW", "grid6")] + [
-    (net, 0.0, 20.0) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW")]
+CASES = [(net, 1.0, 40.0, 0.9) for net in ("fkk_in", "cross", "square", "corridor", "bs3d",
+                                           "A10KW", "grid6")] + [
+    (net, 0.0, 20.0, 0.9) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW")] + [
+    (net, 0.0, 20.0, 0.75) for net in ("cross", "bs3d", "fokr_bs_demo")]
 
 
-def _missed(row: dict) -> list[str]:
+def _missed(row: dict, floor: float) -> list[str]:
     p, t = row["planner"], cities.TARGETS
     return [name for name, ok in [
         ("same ego", row["same_ego"]),
         ("ego collision", p["collisions"] == 0),
         (f"red light {p['red_detail']}", p["red_crossings"] == 0),
-        ("distance ratio", (row["distance_ratio"] or 0.0) >= t["distance_ratio"]),
+        ("distance ratio", (row["distance_ratio"] or 0.0) >= floor),
         ("off drivable area", p["offroad_share"] <= t["offroad_share"]),
     ] if not ok]
 
 
-@pytest.mark.parametrize(("network", "step", "duration"), CASES,
-                         ids=[f"{n}-{'own' if st == 0 else f'{st:g}s'}" for n, st, _ in CASES])
-def test_game_scenario_against_sumos_driver(network, step, duration, tmp_path):
+@pytest.mark.parametrize(("network", "step", "duration", "floor"), CASES,
+                         ids=[f"{n}-{'own' if st == 0 else f'{st:g}s'}" for n, st, _, _ in CASES])
+def test_game_scenario_against_sumos_driver(network, step, duration, floor, tmp_path):
     case = {"network": network, "step": step, "ego": 0, "begin": cities.GAMES[network],
             "duration": duration}
     row = cities.run_pair(case, tmp_path)
     if step:
         assert row["step_length"] == step
     assert row["sumo"]["distance_m"] > 10.0, cities._line(row)  # SUMO's driver moves
-    missed = _missed(row)
+    missed = _missed(row, floor)
     assert not missed, f"{missed}: {cities._line(row)}"

@@ -160,7 +160,7 @@ def _min_over(dist: Any, select: Any) -> Any:
 
 
 def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
-                  areas: bool = False, exact: bool = False) -> RuleFn:
+                  areas: bool = False, exact: bool = False, margin: float = 0.0) -> RuleFn:
     """How far the ego footprint lies outside the lanes whose direction matches the route.
 
     ``Σ_k Σ_corners min_{ok lanes} (max(0, |e_c| - w/2) + over)^2`` (m²): ``e_c`` is a
@@ -175,8 +175,11 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
     stranded grid6's egos in its acute junctions (4.7 and 11.7 % off). ``areas``
     (traffic rulebook): a corner inside one of the Scene's junction polygons
     (``scene.area_xy``) is inside, outside them its distance to the nearest counts if
-    smaller (``geometry.outside_areas``).
+    smaller (``geometry.outside_areas``). ``margin`` m (traffic rulebook 0.1): a corner
+    that far beyond a lane's edge is still inside (on the lane marking: SUMO's lane
+    width runs to the marking's centre line).
     """
+    half_mark = _positive("margin", margin, True)
     ox = jnp.array([0.5, 0.5, -0.5, -0.5]) * ego_length
     oy = jnp.array([0.5, -0.5, -0.5, 0.5]) * ego_width
     for key, val in (("areas", areas), ("exact", exact)):
@@ -191,12 +194,12 @@ def drivable_area(ego_length: float = 4.5, ego_width: float = 1.8,
         rel = states[:, 2:3] - theta  # (K, L)
         e = (lat[:, :, None] + jnp.sin(rel)[:, :, None] * ox
              + jnp.cos(rel)[:, :, None] * oy)  # (K, L, 4)
-        out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None])
+        out = jnp.maximum(0.0, jnp.abs(e) - 0.5 * scene.lane_width[None, :, None] - half_mark)
         out = out + over[:, :, None]
         o = jnp.min(jnp.where(ok[None, :, None], out, BIG), axis=1)  # (K, 4)
         if exact:
             d = polyline_distance(cs, scene.lane_xy, ok)  # (K, 4, L)
-            out = jnp.maximum(0.0, d - 0.5 * scene.lane_width)
+            out = jnp.maximum(0.0, d - 0.5 * scene.lane_width - half_mark)
             o = jnp.minimum(o, jnp.min(jnp.where(ok, out, BIG), axis=-1))  # (K, 4)
         if areas:
             o = jnp.minimum(o, outside_areas(cs, scene.area_xy, scene.area_mask))

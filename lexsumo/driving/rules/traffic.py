@@ -226,7 +226,10 @@ TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     {"name": "avoid_collision", "footprint": "capsule", "lane_type": True},
     # exact corner distances (curves); the junction polygons (areas=True) are not on by
     # default: the ego stood at rank 8 off its lane inside one (docs/RULES.md)
-    {"name": "drivable_area", "exact": True},
+    # margin: a corner on the lane marking is inside (bs3d at 0.5 s: stopped 19 deg off
+    # its lane with a front corner on the marking to the oncoming lane, every motion off
+    # by 2-6 mm², the ego stood at rank 9 for 54 s)
+    {"name": "drivable_area", "exact": True, "margin": 0.1},
     {"name": "traffic_light"},
     {"name": "right_of_way"},
     # corridor 0.6 m: (w_e + w_a)/2 + 0.6 = 2.4 m, so a half-lane swerve does not leave a
