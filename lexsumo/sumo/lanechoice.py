@@ -17,7 +17,8 @@ and how the change happens.
 A lane's expected speed is ``min(v_max, v_leader + max(0, gap - MIN_GAP) / CLOSE_TIME)``
 (m/s; ``gap`` m from the ego's front to its leader's back on that lane of the ego's edge,
 ``v_max`` the lane's limit without a leader). The ego changes to an adjacent route lane
-whose expected speed beats its own lane's by ``GAIN`` m/s for ``PERSIST`` s, when the
+whose expected speed beats its own lane's by ``GAIN`` m/s for ``PERSIST`` s (a gain g >
+``2 GAIN``: for ``PERSIST · 2 GAIN / g`` s), when the
 target lane has room beside the ego and at least ``ROOM_AHEAD`` m of the edge remain; the
 choice is kept ``HOLD`` s at least and dropped once the ego is in the target lane, the
 gain falls below half, or the target lane is no longer a route lane.
@@ -38,7 +39,7 @@ PERSIST = 1.0  # s the gain must last before the change is chosen
 HOLD = 3.0  # s a choice is kept at least
 MIN_GAP = 2.5  # m, a standing queue's gap (SUMO's default minGap)
 CLOSE_TIME = 4.0  # s to close the gap to a leader (the expected-speed estimate)
-ROOM_AHEAD = 20.0  # m of the edge that must remain ahead of the ego to start a change
+ROOM_AHEAD = 10.0  # m of the edge that must remain ahead of the ego to start a change (20: bs3d)
 DONE_LAT = 0.5  # m from the target lane's centre at which the change is done
 SIDE_GAP = 2.0  # m of free lane needed beside the ego (plus 0.5 s at the agent's speed)
 
@@ -119,7 +120,11 @@ class SpeedGain:
                 self._gain_since.pop(lid, None)
                 continue
             since = self._gain_since.setdefault(lid, t)
-            if t - since >= PERSIST - 1e-9 and lanes[lid].room and gain > best_gain:
+            # a larger gain decides sooner (LC2013 sums the relative gain per step): on
+            # bs3d a free lane beside a queue (12 m/s more) was seen 1 s before the edge's
+            # last ROOM_AHEAD m, and the ego queued 7 m behind SUMO's driver
+            need = PERSIST * min(1.0, 2.0 * GAIN / gain)
+            if t - since >= need - 1e-9 and lanes[lid].room and gain > best_gain:
                 best, best_gain = lid, gain
         if best is not None:
             self.target, self.leave, self._since = best, lane, t

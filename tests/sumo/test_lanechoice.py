@@ -22,7 +22,8 @@ def _net(n: int = 2, length: float = 200.0):
 
 LEVELS = {"e_0": LANE_ROUTE, "e_1": LANE_ROUTE}
 QUEUE_0 = [("e_0", 70.0, 0.0, 5.0)]  # a standing car 15 m ahead of the ego (pos 50)
-QUEUE_1 = [("e_1", 120.0, 0.0, 5.0)]  # ... and 65 m ahead in the left lane
+QUEUE_1 = [("e_1", 82.0, 0.0, 5.0)]  # ... and 27 m ahead in the left lane: 3 m/s gain
+FREE_1 = [("e_1", 120.0, 0.0, 5.0)]  # 65 m ahead: the left lane's limit, 10.8 m/s gain
 
 
 def _run(sg: SpeedGain, occ, t_end: float, lane: str = "e_0", pos: float = 50.0,
@@ -55,6 +56,14 @@ def test_changes_to_the_shorter_queue_after_the_gain_persists():
     assert sg.target is None and sg.levels(LEVELS) == LEVELS
 
 
+def test_a_large_gain_decides_sooner():
+    """A gain g above 2 GAIN needs PERSIST * 2 GAIN / g s (0.37 s here), not PERSIST."""
+    sg = SpeedGain(_net())
+    assert not sg.update(0.0, "e_0", 50.0, 8.0, 5.0, LEVELS, QUEUE_0 + FREE_1)
+    assert sg.update(0.5, "e_0", 50.0, 8.0, 5.0, LEVELS, QUEUE_0 + FREE_1)
+    assert sg.target == "e_1" and PERSIST > 0.5
+
+
 def test_no_change_without_gain_room_or_route_lane():
     # equal queues: no gain
     sg = SpeedGain(_net())
@@ -66,7 +75,7 @@ def test_no_change_without_gain_room_or_route_lane():
     sg = SpeedGain(_net())
     assert not any(_run(sg, QUEUE_0, 5.0, levels={"e_0": LANE_ROUTE, "e_1": LANE_USABLE}))
     # too close to the end of the edge
-    sg = SpeedGain(_net(length=60.0))
+    sg = SpeedGain(_net(length=58.0))  # 8 m of the edge left
     assert not any(_run(sg, QUEUE_0, 5.0))
 
 
