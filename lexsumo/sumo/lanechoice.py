@@ -39,7 +39,7 @@ PERSIST = 1.0  # s the gain must last before the change is chosen
 HOLD = 3.0  # s a choice is kept at least
 MIN_GAP = 2.5  # m, a standing queue's gap (SUMO's default minGap)
 CLOSE_TIME = 4.0  # s to close the gap to a leader (the expected-speed estimate)
-ROOM_AHEAD = 10.0  # m of the edge that must remain ahead of the ego to start a change (20: bs3d)
+ROOM_AHEAD = 10.0  # m of the edge left ahead of the ego to start a change (20 lost bs3d's)
 DONE_LAT = 0.5  # m from the target lane's centre at which the change is done
 SIDE_GAP = 2.0  # m of free lane needed beside the ego (plus 0.5 s at the agent's speed)
 

@@ -127,7 +127,7 @@ def own_continuations(net: NetworkGeometry, cur: str, best: dict[str, float]) ->
     does not continue from it (``best``: :func:`best_lane_ok`); empty otherwise."""
     if not cur or cur.startswith(":") or best.get(cur, LANE_ROUTE) == LANE_ROUTE:
         return set()
-    return {via for via, froms in net.via_from.items() if cur in froms}
+    return set(net.lane_vias.get(cur, ()))
 
 
 def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any,
@@ -157,19 +157,23 @@ def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any,
     return out
 
 
+def _line_offset(row: dict, p: np.ndarray) -> tuple[float, float]:
+    """``p (2,)`` in the frame of the stop line ``row``: (m past it, m to its left)."""
+    c, s = math.cos(row["heading"]), math.sin(row["heading"])
+    d = p - row["xy"]
+    return float(d[0] * c + d[1] * s), float(-d[0] * s + d[1] * c)
+
+
 def _over(row: dict, front: np.ndarray, reach: float = 5.0) -> bool:
     """Whether ``front (2,)`` is at most ``reach`` m past the stop line ``row``, within its
     lane's width (a line further ahead along a curved lane can project behind)."""
-    c, s = math.cos(row["heading"]), math.sin(row["heading"])
-    d = front - row["xy"]
-    along, lat = float(d[0] * c + d[1] * s), float(-d[0] * s + d[1] * c)
+    along, lat = _line_offset(row, front)
     return 0.0 <= along <= reach and abs(lat) <= row["half_width"]
 
 
 def _past(rows: list[dict], front: np.ndarray) -> float:
     """How far (m) ``front (2,)`` is past the nearest of the stop lines ``rows``."""
-    d = min(rows, key=lambda r: float(np.hypot(*(front - r["xy"]))))
-    return float((front - d["xy"]) @ np.array([math.cos(d["heading"]), math.sin(d["heading"])]))
+    return _line_offset(min(rows, key=lambda r: float(np.hypot(*(front - r["xy"])))), front)[0]
 
 
 def stop_line_rows(sumo: Any, net: NetworkGeometry, ego_id: str, route_edges: list[str],

@@ -23,11 +23,9 @@ from lexsumo.sumo.polyline import _point_seg_dist
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
-# anticipatory speed profile along a route (RoutePath.speed_profile)
-# m/s², lateral acceleration in a junction turn: v <= sqrt(a R); the curve_speed rule's
-# (2.5 held cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver
-# turned at 10)
-A_LAT_MAX = A_LAT_COMFORT
+# anticipatory speed profile along a route (RoutePath.speed_profile): junction turns at
+# v <= sqrt(A_LAT_COMFORT R), the curve_speed rule's lateral acceleration (2.5 m/s² held
+# cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver turned at 10)
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
 
 _CACHE: dict[tuple[str, float], NetworkGeometry] = {}
@@ -77,6 +75,7 @@ class NetworkGeometry:
         self.lane_function: dict[str, str] = {}  # crossing / walkingarea lane id -> function
         self.crossings: dict[str, tuple[np.ndarray, float]] = {}  # lane id -> (shape, width)
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
+        self.lane_vias: dict[str, set[str]] = {}  # normal lane -> first internal lanes it feeds
         self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
         # junction id -> paved polygon (Q, 2) m world (``junction.getShape``, >= 3 points)
         self.junction_shapes: dict[str, np.ndarray] = {
@@ -137,6 +136,7 @@ class NetworkGeometry:
                         self.lane_next_edges.setdefault(k_from, set()).add(tid)
                     if via:
                         self.via_from.setdefault(via, set()).add(c.getFromLane().getID())
+                        self.lane_vias.setdefault(c.getFromLane().getID(), set()).add(via)
                     chain: list[str] = []
                     for _ in range(8):  # follow the internal chain to the next normal edge
                         if not via or via in vias or via not in self.lane_index:
@@ -308,7 +308,7 @@ class NetworkGeometry:
             return math.inf
         return self._chain_length.get((a, b, via), lane.length) / turn
 
-    def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_MAX) -> float:
+    def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_COMFORT) -> float:
         """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum
         over its internal lanes of min(SUMO's speed, sqrt(a_lat R)); inf without any."""
         cache = self.__dict__.setdefault("_jspeed", {})

@@ -171,9 +171,11 @@ class Perception:
         return speed
 
     # ------------------------------------------------------------------ lanes
-    def _select_lanes(self, xy: np.ndarray, yaw: float) -> tuple[np.ndarray, list[int], set[str]]:
+    def _select_lanes(self, xy: np.ndarray, yaw: float
+                      ) -> tuple[np.ndarray, list[int], dict[str, float], set[str]]:
         """Candidate lane indices near ``xy``, the at most ``MAX_LANES`` of them for the
-        Scene in row order, and the ids of the ego's own continuations; sets ``_best``."""
+        Scene in row order, :func:`best_lane_ok` (also kept as ``_best``) and the ids of
+        the ego's own continuations."""
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
         # junction-internal lanes off the route (turns of other approaches) overlap the
@@ -202,15 +204,14 @@ class Perception:
         behind = [float(np.max((lanes[i].shape - xy) @ h)) < rear for i in idx.tolist()]
         near = np.round(dist, 1).tolist()
         order = sorted(range(len(idx)), key=lambda k: (off[k], behind[k], near[k]))[:MAX_LANES]
-        return idx, order, own
+        return idx, order, best, own
 
     def _lanes_world(self, xy: np.ndarray, yaw: float | None = None) -> dict:
         """Padded world-frame lane arrays near ``xy`` (cached until the ego moved 2 m);
         ``yaw`` rad the ego's heading (default: at the last perception)."""
         if self._lane_cache_xy is not None and np.hypot(*(xy - self._lane_cache_xy)) < REQUERY_DIST:
             return self._lane_cache
-        idx, order, own = self._select_lanes(xy, self._yaw if yaw is None else yaw)
-        best = self._best
+        idx, order, best, own = self._select_lanes(xy, self._yaw if yaw is None else yaw)
         L = MAX_LANES
         c = {"xy": np.zeros((L, LANE_POINTS, 2)), "width": np.full(L, 3.2),
              "ok": np.zeros(L), "speed": np.full(L, 13.89), "mask": np.zeros(L, dtype=bool),

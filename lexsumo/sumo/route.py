@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from lexsumo.sumo.network import A_LAT_MAX, NetworkGeometry
+from lexsumo.driving.scene import A_LAT_COMFORT
+from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import point_at, project
 
 B_COMFORT = 2.5  # m/s², comfortable deceleration towards a lower limit ahead
@@ -73,7 +74,7 @@ class RoutePath:
         self.xy = xy
         self.s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
 
-    def speed_profile(self, a_lat: float = A_LAT_MAX, b: float = B_COMFORT,
+    def speed_profile(self, a_lat: float = A_LAT_COMFORT, b: float = B_COMFORT,
                       lookahead: float = LOOKAHEAD, ds: float = PROFILE_DS
                       ) -> tuple[np.ndarray, np.ndarray]:
         """Anticipatory speed limit along the route: ``(s (N,), v_eff (N,))`` m, m/s.

@@ -8,8 +8,9 @@ from pathlib import Path
 
 import pytest
 
+from lexsumo.driving.scene import A_LAT_COMFORT
 from lexsumo.sumo import lanes
-from lexsumo.sumo.network import A_LAT_MAX, load_network
+from lexsumo.sumo.network import load_network
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -62,7 +63,7 @@ def test_split_turns_use_the_whole_internal_chain():
     radius = [net.turn_radius("rErN", "Nout", v) for v in vias]
     assert radius == pytest.approx([length / net.turn("rErN", "Nout")] * 2)
     assert 10.0 < radius[0] < 14.0  # was 3.5 m for the 4 m second piece alone
-    assert net.junction_speed("rErN", "Nout") == pytest.approx(math.sqrt(A_LAT_MAX * radius[0]))
+    assert net.junction_speed("rErN", "Nout") == pytest.approx(math.sqrt(A_LAT_COMFORT * radius[0]))
     # a straight run-up piece does not lengthen the turn: the grid's left turn keeps R
     grid = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
     run_up, curve = grid._via[("A0B0", "B0B1")]

@@ -90,7 +90,8 @@ def test_grid_ego_slows_before_a_left_turn(tmp_path: Path) -> None:
     left turn (A0B0 -> B0B1) before the planner's 1.5 s horizon reaches it, keeps below
     the comfortable-deceleration envelope sqrt(v_turn² + 2 b d) on the approach and enters
     the turn below sqrt(a_lat R)."""
-    from lexsumo.sumo.network import A_LAT_MAX, load_network
+    from lexsumo.driving.scene import A_LAT_COMFORT
+    from lexsumo.sumo.network import load_network
     from lexsumo.sumo.route import B_COMFORT, RoutePath
 
     net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
@@ -98,7 +99,7 @@ def test_grid_ego_slows_before_a_left_turn(tmp_path: Path) -> None:
     _, _, s_turn, s_out = route.junction_spans[0]
     v_turn = net.junction_speed("A0B0", "B0B1")
     radius = min(net.turn_radius("A0B0", "B0B1", v) for v in net._via[("A0B0", "B0B1")])
-    assert 8.0 < radius < 12.0 and v_turn == pytest.approx(np.sqrt(A_LAT_MAX * radius))
+    assert 8.0 < radius < 12.0 and v_turn == pytest.approx(np.sqrt(A_LAT_COMFORT * radius))
     # the ego departs at 10 s (depart_pos 5 m) and enters the turn at about 21 s
     res = simulate.run_scenario(ROOT / "scenarios" / "grid_traffic.toml", out_dir=tmp_path,
                                 overrides={"scenario.duration": 24.0})
