@@ -31,6 +31,7 @@ WORKER_ENV = {
     "OPENBLAS_NUM_THREADS": "1",
     "MKL_NUM_THREADS": "1",
     "XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
+    "LEXSUMO_THREADS": "1",  # planner.threads default: one process per core
 }
 MAX_ATTEMPTS = 3  # a run whose worker process dies is retried in a fresh pool
 

@@ -1,6 +1,7 @@
 """Plan time of the fast evaluation beside the reference (``Planner(hoist=False)``),
 measured side by side in one process (interleaved repetitions, wall and process CPU
-time), at 16 and 32 agents with 1 and 8 starts, beside the flop count of the compiled
+time), at 16 and 32 agents with 1 and 8 starts (8 starts also on one thread, beside the
+default of the CPUs available: ``lexsumo.core.startset``), beside the flop count of the compiled
 solve (XLA cost analysis; loop bodies are counted once, not per iteration) and the
 machine's measured single-core float64 matmul rate.
 
@@ -93,14 +94,18 @@ def solve_flops(planner: Planner, scene: Any) -> float:
 
 
 def speed_rows(base_scene: Any, reps: int = 20) -> list[dict[str, Any]]:
-    """Rows ``agents, starts, variant (reference|fast), median wall/cpu ms, flops``."""
+    """Rows ``agents, starts, variant (reference|fast|1-thread), threads, median wall/cpu
+    ms, flops``."""
     gf = matmul_gflops()
     rows = []
     for agents in (16, 32):
         scene = base_scene if agents == 16 else widen_agents(base_scene, agents)
         for starts in (1, 8):
-            ps = {v: Planner(case_planner_config("time-scale", starts=starts), hoist=v == "fast")
-                  for v in ("reference", "fast")}
+            cfg = case_planner_config("time-scale", starts=starts)
+            ps = {"reference": Planner(cfg.replace(threads=1), hoist=False),
+                  "fast": Planner(cfg)}  # the default threads (the CPUs available)
+            if starts > 1 and ps["fast"].solver.threads > 1:
+                ps["1-thread"] = Planner(cfg.replace(threads=1))
             plans = {v: p.plan(scene) for v, p in ps.items()}  # compile outside the timing
             t: dict[str, tuple[list[float], list[float]]] = {v: ([], []) for v in ps}
             for _ in range(reps if starts == 1 else max(reps // 4, 3)):
@@ -109,10 +114,11 @@ def speed_rows(base_scene: Any, reps: int = 20) -> list[dict[str, Any]]:
                     p.plan(scene)
                     t[v][0].append((time.perf_counter() - w0) * 1e3)
                     t[v][1].append((time.process_time() - c0) * 1e3)
-            du = float(np.abs(plans["fast"].u - plans["reference"].u).max())
             for v, p in ps.items():
+                du = float(np.abs(plans[v].u - plans["reference"].u).max())
                 fl = solve_flops(p, scene)
                 rows.append({"agents": agents, "starts": starts, "variant": v,
+                             "threads": p.solver.threads,
                              "median_ms": float(np.median(t[v][0])),
                              "cpu_median_ms": float(np.median(t[v][1])), "flops": fl,
                              "flop_ms_at_peak": fl / (gf * 1e6), "matmul_gflops": gf,
@@ -190,6 +196,7 @@ def evaluate_motion_rows(scene: Any, reps: int = 30, calls: int = 20) -> list[di
 
 def _fmt(r: dict[str, Any]) -> str:
     return (f"speed agents={r['agents']:>2} starts={r['starts']} {r['variant']:>9} "
+            f"threads={r['threads']} "
             f"median={r['median_ms']:7.2f} ms cpu={r['cpu_median_ms']:7.2f} ms "
             f"flops={r['flops']:.3g} ({r['flop_ms_at_peak']:.3f} ms at "
             f"{r['matmul_gflops']:.1f} GFLOP/s) rank={r['rank']} max|du|={r['max_du']:.1e}")

@@ -53,6 +53,7 @@ import numpy as np
 from lexsumo.core.descent import DEFAULTS, DescentConfig, descend
 from lexsumo.core.polish import POLISH_OPTIONS, polish_best
 from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
+from lexsumo.core.startset import StartSplit, start_points
 
 METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws", "lex-polish")
 
@@ -208,25 +209,6 @@ def _as_x0(n: int, x0: Any, max_rows: int = 1) -> np.ndarray:
     return a
 
 
-def _start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
-    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(m, n)``); the others
-    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``)."""
-    x0 = jnp.atleast_2d(x0)
-    m = x0.shape[0]
-    x0c = jnp.clip(x0, lo, hi)
-    if k == m:
-        return x0c
-    key = jax.random.PRNGKey(seed)
-    ku, kn = jax.random.split(key)
-    n = x0.shape[1]
-    fin = jnp.isfinite(lo) & jnp.isfinite(hi)
-    u = jax.random.uniform(ku, (k - 1, n), dtype=jnp.float64)
-    box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
-    noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
-    noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
-    return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
-
-
 def _scalars_to_arrays(data: Any) -> Any:
     return jax.tree_util.tree_map(
         lambda a: np.asarray(a) if isinstance(a, int | float | bool) else a, data
@@ -242,13 +224,16 @@ class Solver:
     or ``solve`` do that once.
     """
 
-    def __init__(self, rb: Rulebook, method: str, n_dim: int, starts: int = 1, **options: Any):
+    def __init__(self, rb: Rulebook, method: str, n_dim: int, starts: int = 1, *,
+                 threads: int = 1, **options: Any):
         if not isinstance(rb, Rulebook):
             raise ValueError(f"rulebook: expected a lexsumo.Rulebook, got {type(rb).__name__}")
         if not isinstance(n_dim, int | np.integer) or n_dim < 1:
             raise ValueError(f"n_dim: expected an integer >= 1, got {n_dim!r}")
         if not isinstance(starts, int | np.integer) or starts < 1:
             raise ValueError(f"starts: expected an integer >= 1, got {starts!r}")
+        if isinstance(threads, bool) or not isinstance(threads, int | np.integer) or threads < 1:
+            raise ValueError(f"threads: expected an integer >= 1, got {threads!r}")
         self.opts = _check_options(method, dict(options))
         self.rb, self.method, self.n_dim, self.starts = rb, method, int(n_dim), int(starts)
         self.tol = float(self.opts.get("tol", RANK_TOL))
@@ -263,15 +248,18 @@ class Solver:
         else:
             self.cfg = _descent_config(rb, method, self.opts)
             self._fn = jax.jit(self._run)
+        # starts split over threads (one jitted solve of its rows each, run concurrently:
+        # XLA releases the GIL); 1 = every start in the one jitted call
+        self.threads = min(int(threads), self.starts) if self._fn is not None else 1
+        self._split = StartSplit(self) if self.threads > 1 else None
 
-    def _run(self, x0: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
-        self.n_traces += 1  # runs at trace time only
-        rb, cfg = self.rb, self.cfg
+    def _frame(self, lo: Any, hi: Any, data: Any) -> tuple[Any, ...]:
+        """``(off, scl, zlo, zhi, level_fn)``: the descent runs in box-scaled coordinates
+        z = (x - off) / scl (z in [0, 1] where the box is finite, z = x elsewhere), a
+        diagonal preconditioner that makes the steepest-descent direction independent of
+        each variable's units; ``level_fn(z) -> (N,)`` level values."""
+        rb = self.rb
         lm = jnp.asarray(rb.level_matrix)
-
-        # descend in box-scaled coordinates z = (x - off) / scl (z in [0, 1] where the
-        # box is finite, z = x elsewhere): a diagonal preconditioner that makes the
-        # steepest-descent direction independent of each variable's units
         fin = jnp.isfinite(lo) & jnp.isfinite(hi) & (hi > lo) & self.box_scale
         off = jnp.where(fin, lo, 0.0)
         scl = jnp.where(fin, hi - lo, 1.0)
@@ -279,24 +267,39 @@ class Solver:
         def level_fn(z: Any) -> Any:
             return rb.eval_jax(off + scl * z, data) @ lm
 
-        xs = _start_points(x0, lo, hi, seed, self.starts, self.start_scale)
-        zlo, zhi = (lo - off) / scl, (hi - off) / scl
+        return off, scl, (lo - off) / scl, (hi - off) / scl, level_fn
+
+    def _solve_rows(self, xs: Any, lo: Any, hi: Any, data: Any) -> dict[str, Any]:
+        """Each start row of ``xs (k, n)`` descended (traceable): per start x, lv, f, ..."""
+        self.n_traces += 1  # runs at trace time only
+        off, scl, zlo, zhi, level_fn = self._frame(lo, hi, data)
+        cfg = self.cfg
+
         # starts one after another (lax.map), not vmapped: a vmapped while loop runs every
         # start to the slowest one and was measured 5-9x slower than K separate solves
         def one(s: Any) -> dict[str, Any]:
             return descend(cfg, level_fn, (s - off) / scl, zlo, zhi)
 
-        if self.starts == 1:
+        if xs.shape[0] == 1:
             out = jax.tree_util.tree_map(lambda a: a[None], one(xs[0]))
         else:
             out = jax.lax.map(one, xs)
         out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
-        viol = jax.vmap(lambda x: rb.eval_jax(x, data))(out["x"])
-        out["violations"] = viol
+        out["violations"] = jax.vmap(lambda x: self.rb.eval_jax(x, data))(out["x"])
+        return out
+
+    def _finish(self, out: dict[str, Any], lo: Any, hi: Any, data: Any) -> dict[str, Any]:
+        """The best start of ``out`` (lex-polish: its best starts polished first)."""
+        out = dict(out)
         out["best"] = select_best(out["lv"], out["f"], self.tol)
         if self.method == "lex-polish":
-            out = polish_best(out, level_fn, off, scl, zlo, zhi, self.opts, rb, data)
+            off, scl, zlo, zhi, level_fn = self._frame(lo, hi, data)
+            out = polish_best(out, level_fn, off, scl, zlo, zhi, self.opts, self.rb, data)
         return out
+
+    def _run(self, x0: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
+        xs = start_points(x0, lo, hi, seed, self.starts, self.start_scale)
+        return self._finish(self._solve_rows(xs, lo, hi, data), lo, hi, data)
 
     def check(self, x0: Any, data: Any = None) -> np.ndarray:
         """Validate every rule's output at x0 (see ``Rulebook.check``)."""
@@ -312,8 +315,10 @@ class Solver:
         data = _scalars_to_arrays(data)
         t0 = time.perf_counter()
         if self._fn is None:
-            xs = np.asarray(_start_points(x0, lo, hi, int(seed), self.starts, self.start_scale))
+            xs = np.asarray(start_points(x0, lo, hi, int(seed), self.starts, self.start_scale))
             out = self._engine.run(xs, lo, hi, data)
+        elif self._split is not None:
+            out = self._split(x0, lo, hi, data, int(seed))
         else:
             out = jax.device_get(self._fn(x0, lo, hi, data, np.int64(seed)))
         wall = (time.perf_counter() - t0) * 1e3
@@ -346,9 +351,11 @@ class Solver:
         )
 
 
-def make_solver(rb: Rulebook, method: str, n_dim: int, starts: int = 1, **options: Any) -> Solver:
-    """Build (and compile on first call) a ``Solver``; options as listed in ``OPTIONS``."""
-    return Solver(rb, method, n_dim, starts, **options)
+def make_solver(rb: Rulebook, method: str, n_dim: int, starts: int = 1, *, threads: int = 1,
+                **options: Any) -> Solver:
+    """Build (and compile on first call) a ``Solver``; options as listed in ``OPTIONS``;
+    ``threads``: starts solved on that many threads at once (the same result)."""
+    return Solver(rb, method, n_dim, starts, threads=threads, **options)
 
 
 def _freeze(v: Any) -> Any:

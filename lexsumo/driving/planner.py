@@ -175,6 +175,7 @@ class Planner:
         self.rulebook = Rulebook([lev[0] if len(lev) == 1 else lev for lev in levels],
                                  prepare=prepare)
         self.solver = make_solver(self.rulebook, cfg.method, 2 * T, starts=cfg.starts,
+                                  threads=cfg.n_threads,
                                   **cfg.solver_kwargs())
         self.lo, self.hi = input_bounds(T, cfg.vehicle)
         self._rollout = jax.jit(lambda u, v0: rollout_fine(

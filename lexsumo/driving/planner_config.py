@@ -8,6 +8,7 @@ Re-exported by ``lexsumo.driving.planner``.
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,7 +19,8 @@ from lexsumo.driving.dynamics import VehicleParams
 from lexsumo.driving.rules.driving import PAPER_RULES
 from lexsumo.driving.rules.traffic import TRAFFIC_RULEBOOK
 
-__all__ = ["DEFAULT_RULEBOOK", "METHOD_OPTIONS", "RULEBOOKS", "SOLVER_FIELDS", "PlannerConfig"]
+__all__ = ["DEFAULT_RULEBOOK", "METHOD_OPTIONS", "RULEBOOKS", "SOLVER_FIELDS", "THREADS_ENV",
+           "PlannerConfig", "default_threads"]
 
 # The planner's defaults per method (solver option names), its real-time budgets: the one
 # home of the planner's lam0/rho/max_iter defaults (an option absent here takes the core's
@@ -44,6 +46,7 @@ RULEBOOKS: dict[str, tuple[dict[str, Any], ...]] = {
     "traffic": TRAFFIC_RULEBOOK,
 }
 DEFAULT_RULEBOOK = "paper"  # when neither planner.rules nor planner.rulebook is given
+THREADS_ENV = "LEXSUMO_THREADS"  # default of planner.threads (see default_threads)
 
 
 def _default_rules() -> list[dict[str, Any]]:
@@ -71,6 +74,23 @@ def _resolve_rules(rules: Any, rulebook: Any) -> tuple[Any, str]:
     return rules, match or "custom"
 
 
+def default_threads() -> int:
+    """``$LEXSUMO_THREADS`` if set (batch workers: 1), else the CPUs this process may use."""
+    env = os.environ.get(THREADS_ENV, "").strip()
+    if env:
+        try:
+            n = int(env)
+        except ValueError:
+            n = 0
+        if n < 1:
+            raise ValueError(f"${THREADS_ENV}: expected an integer >= 1, got {env!r}")
+        return n
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
 @dataclass(frozen=True)
 class PlannerConfig:
     """Planner configuration (e.g. a scenario's ``[planner]`` table).
@@ -86,7 +106,9 @@ class PlannerConfig:
     default (``METHOD_OPTIONS``); a method that does not use one (``preemptive``: none of
     them; ``weighted-sum``/``dws``: lambda0, rho) rejects it with a ValueError;
     ``solver_options``: further options of ``lexsumo.make_solver`` (checked against the
-    method's options, ``lexsumo.core.solvers.OPTIONS``); ``substeps``: rule
+    method's options, ``lexsumo.core.solvers.OPTIONS``); ``threads``: the starts are
+    solved on this many threads at once (the same decision; None = ``default_threads``:
+    ``$LEXSUMO_THREADS``, else the CPUs available); ``substeps``: rule
     samples per input step; ``lane_points``: each lane is cut to the stretch the ego can
     reach over the horizon and resampled to this many points (``window_lanes``) before
     solving; 0 keeps the scene's lanes. Times in s.
@@ -108,6 +130,7 @@ class PlannerConfig:
     substeps: int = 5
     lane_points: int = 9
     solver_options: dict[str, Any] = field(default_factory=dict)
+    threads: int | None = None
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
@@ -130,6 +153,9 @@ class PlannerConfig:
             v = getattr(self, key)
             if not isinstance(v, int) or isinstance(v, bool) or v < 1:
                 raise ValueError(f"planner.{key}: expected an integer >= 1, got {v!r}")
+        th = self.threads
+        if th is not None and (not isinstance(th, int) or isinstance(th, bool) or th < 1):
+            raise ValueError(f"planner.threads: expected an integer >= 1, got {th!r}")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool):
             raise ValueError(f"planner.seed: expected an integer, got {self.seed!r}")
         rules, book = _resolve_rules(self.rules, self.rulebook)
@@ -211,6 +237,11 @@ class PlannerConfig:
             out.append(tuple(range(i, i + n)))
             i += n
         return tuple(out)
+
+    @property
+    def n_threads(self) -> int:
+        """Threads the starts are solved on: ``threads``, else :func:`default_threads`."""
+        return self.threads if self.threads is not None else default_threads()
 
     @property
     def steps(self) -> int:

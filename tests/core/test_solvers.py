@@ -137,6 +137,27 @@ def test_solver_takes_several_given_starts(well_rb) -> None:  # noqa: ANN001
         solver(np.zeros((5, 2)), *box)
 
 
+@pytest.mark.parametrize("method", ["time-scale", "lex-polish"])
+def test_starts_split_over_threads_give_the_same_result(well_rb, method) -> None:  # noqa: ANN001
+    """5 starts on 2 threads (chunks of 3 and 2) and on 3: every start's descent, the
+    selection and lex-polish's polish equal the one-call solve."""
+    box = (np.full(2, -2.5), np.full(2, 2.5))
+    x0 = np.array([[1.2, 0.3], [-0.4, 1.0]])
+    ref = lx.make_solver(well_rb, method, 2, starts=5)(x0, *box, seed=3)
+    for threads in (2, 3):
+        split = lx.make_solver(well_rb, method, 2, starts=5, threads=threads)
+        assert split.threads == threads
+        res = split(x0, *box, seed=3)
+        np.testing.assert_array_equal(res.x_all, ref.x_all)
+        np.testing.assert_array_equal(res.violations_all, ref.violations_all)
+        assert (res.best_start, res.rank, res.iterations) == (ref.best_start, ref.rank,
+                                                               ref.iterations)
+        np.testing.assert_array_equal(res.x, ref.x)
+    assert lx.make_solver(well_rb, method, 2, starts=2, threads=8).threads == 2  # <= starts
+    with pytest.raises(ValueError, match=r"threads: expected an integer >= 1, got 0"):
+        lx.make_solver(well_rb, method, 2, starts=2, threads=0)
+
+
 class Shift(NamedTuple):
     c: jnp.ndarray  # (2,)
     w: jnp.ndarray  # ()

@@ -103,6 +103,25 @@ def test_one_start_is_solved_not_a_fallback() -> None:
     assert np.max(plan.u[:, 0]) > one.config.vehicle.a_min  # free road: not braking
 
 
+def test_threads_do_not_change_the_plan(monkeypatch) -> None:
+    """The starts solved on 2 threads give the plan of one thread; the default comes
+    from $LEXSUMO_THREADS (batch workers: 1), else the CPUs available."""
+    scene = _scene(3)
+    cfg = PlannerConfig.from_dict({**FAST, "starts": 4})
+    one, two = (Planner(cfg.replace(threads=n)) for n in (1, 2))
+    a, b = one.plan(scene), two.plan(scene)
+    assert two.solver.threads == 2 and one.solver.threads == 1
+    np.testing.assert_array_equal(a.u, b.u)
+    assert a.violations == b.violations and a.rank == b.rank
+    monkeypatch.setenv("LEXSUMO_THREADS", "1")
+    assert PlannerConfig().n_threads == 1 and PlannerConfig(threads=3).n_threads == 3
+    monkeypatch.setenv("LEXSUMO_THREADS", "x")
+    with pytest.raises(ValueError, match=r"\$LEXSUMO_THREADS: expected an integer >= 1"):
+        PlannerConfig().n_threads  # noqa: B018
+    with pytest.raises(ValueError, match="planner.threads: expected an integer >= 1"):
+        PlannerConfig(threads=0)
+
+
 def test_agents_coming_and_going_never_recompile(planner: Planner) -> None:
     planner.plan(_scene(1))
     traces = planner.solver.n_traces

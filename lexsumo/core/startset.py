@@ -1,0 +1,72 @@
+"""The starts of a multi-start solve: their points, and their split over threads.
+
+``start_points`` draws the K start rows (given rows first, the rest from the seed).
+``StartSplit`` solves them on ``solver.threads`` threads at once: the rows are cut into
+contiguous chunks (sizes differ by at most one), each chunk is one jitted call of the
+solver's ``_solve_rows`` on its own thread (XLA releases the GIL while it runs), and the
+best start is chosen over all rows as in the one-call solve (``_finish``: selection, and
+lex-polish's polish, in one more jitted call). Each start's descent is the same
+computation either way, so the result is the same; measured on 2 cores, 8 starts of the
+16-agent planner: 24.1 ms in one call, 13.6 ms as 2 x 4 (docs/SOLVERS.md).
+"""
+
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+__all__ = ["StartSplit", "start_points"]
+
+
+def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
+    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(m, n)``); the others
+    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``)."""
+    x0 = jnp.atleast_2d(x0)
+    m = x0.shape[0]
+    x0c = jnp.clip(x0, lo, hi)
+    if k == m:
+        return x0c
+    key = jax.random.PRNGKey(seed)
+    ku, kn = jax.random.split(key)
+    n = x0.shape[1]
+    fin = jnp.isfinite(lo) & jnp.isfinite(hi)
+    u = jax.random.uniform(ku, (k - 1, n), dtype=jnp.float64)
+    box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
+    noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
+    noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
+    return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
+
+
+_POOLS: dict[int, ThreadPoolExecutor] = {}  # threads -> the pool all solvers share
+
+
+def _pool(threads: int) -> ThreadPoolExecutor:
+    pool = _POOLS.get(threads)
+    if pool is None:
+        pool = _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="lexsumo-starts")
+    return pool
+
+
+class StartSplit:
+    """``split(x0, lo, hi, data, seed) -> out`` (host arrays, as the one-call solve's)
+    for a descent ``Solver`` with ``threads > 1``."""
+
+    def __init__(self, solver: Any) -> None:
+        self.solver = solver
+        self._points = jax.jit(start_points, static_argnums=(4, 5))
+        self._rows = jax.jit(solver._solve_rows)
+        self._finish = jax.jit(solver._finish)
+
+    def __call__(self, x0: Any, lo: Any, hi: Any, data: Any, seed: int) -> dict[str, Any]:
+        s = self.solver
+        xs = np.asarray(self._points(x0, lo, hi, np.int64(seed), s.starts, s.start_scale))
+        chunks = np.array_split(xs, s.threads)
+        futs = [_pool(s.threads).submit(lambda c: jax.device_get(self._rows(c, lo, hi, data)), c)
+                for c in chunks]
+        parts = [f.result() for f in futs]
+        out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+        return jax.device_get(self._finish(out, lo, hi, data))
