@@ -28,33 +28,39 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[2]
 REPS = 5  # interleaved (plain, lexsumo) pairs per overhead case
 
-# (scenario, method, replan_every, duration s, duration s with --quick or None: skipped)
-# durations count from the scenario's begin (the arterial's ego departs at 20 s)
+# (scenario, method, replan_every, duration s, duration s with --quick or None: skipped,
+# planner.starts or None: the scenario's). Durations count from the scenario's begin (the
+# arterial's ego departs at 20 s); replan_every 5 at 0.1 s steps is the default schedule
 CASES = [
-    ("jaywalker_infeasible", "time-scale", 1, 12.0, 6.0),
-    ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0),
-    ("jaywalker_infeasible", "sumo", 1, 12.0, 6.0),
-    ("jaywalker_feasible", "central-path", 5, 10.0, None),
-    ("post_overtake", "dws", 5, 10.0, None),
-    ("arterial_traffic", "time-scale", 5, 80.0, 30.0),
-    ("arterial_traffic", "sumo", 1, 80.0, 30.0),
+    ("jaywalker_infeasible", "time-scale", 1, 12.0, 6.0, None),
+    ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0, None),
+    ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0, 1),
+    ("jaywalker_infeasible", "sumo", 1, 12.0, 6.0, None),
+    ("jaywalker_feasible", "central-path", 5, 10.0, None, None),
+    ("post_overtake", "dws", 5, 10.0, None, None),
+    ("arterial_traffic", "time-scale", 5, 80.0, 30.0, None),
+    ("arterial_traffic", "sumo", 1, 80.0, 30.0, None),
 ]
 
 
 def measure(scenario: str, method: str, replan_every: int, duration: float,
-            out: Path) -> dict:
+            out: Path, starts: int | None = None) -> dict:
     """One warm-up and one measured run; the bench row."""
     from lexsumo.run.api import run_scenario
 
     path = ROOT / "scenarios" / f"{scenario}.toml"
+    over: dict[str, Any] = {"scenario.duration": duration}
+    if starts is not None:
+        over["planner.starts"] = starts
     run_scenario(path, method=method, out_dir=out / "warmup", replan_every=replan_every,
-                 overrides={"scenario.duration": duration})
+                 overrides=over)
     res = run_scenario(path, method=method, out_dir=out / "run", replan_every=replan_every,
-                       overrides={"scenario.duration": duration})
+                       overrides=over)
     s = res["summary"]
     t = s["timing_ms"]
     return {
         "scenario": scenario, "method": method, "replan_every": replan_every,
+        "starts": starts,  # None: the scenario's
         "step_length": res["step_length"], "steps": s["steps"],
         "realtime_factor": s["realtime_factor"], "sumo_ms": t["sumo_ms"],
         "perceive_ms": t["perceive_ms"], "plan_ms": t["plan_ms"],
@@ -66,13 +72,14 @@ def main(args: argparse.Namespace) -> int:
     quick = bool(getattr(args, "quick", False))
     rows = []
     with tempfile.TemporaryDirectory(prefix="lexsumo-bench-sim-") as tmp:
-        for i, (scn, method, k, dur, dur_quick) in enumerate(CASES):
+        for i, (scn, method, k, dur, dur_quick, starts) in enumerate(CASES):
             if quick and dur_quick is None:
                 continue
             d = dur_quick if quick else dur
-            rows.append(measure(scn, method, k, d, Path(tmp) / str(i)))
+            rows.append(measure(scn, method, k, d, Path(tmp) / str(i), starts))
             r = rows[-1]
-            print(f"{r['scenario']:22s} {r['method']:12s} k={r['replan_every']} "
+            kk = "" if starts is None else f" starts={starts}"
+            print(f"{r['scenario']:22s} {r['method']:12s} k={r['replan_every']}{kk:9s} "
                   f"{r['realtime_factor']:7.1f}x  sumo {r['sumo_ms']:.3f}  perceive "
                   f"{r['perceive_ms']:.3f}  plan {r['plan_ms']:.2f}  actuate "
                   f"{r['actuate_ms']:.3f} ms/step  ({r['steps']} steps, {r['end_reason']})",

@@ -48,7 +48,8 @@ from lexsumo.core.lexstep import (
 )
 from lexsumo.core.rulebook import RANK_TOL, select_best
 
-__all__ = ["POLISH_OPTIONS", "PolishConfig", "polish", "polish_best"]
+__all__ = ["POLISH_OPTIONS", "PolishConfig", "polish", "polish_best", "polish_merge",
+           "polish_pick"]
 
 #: solver options of method "lex-polish" on top of time-scale's
 POLISH_OPTIONS = ("polish_iters", "polish_ls", "polish_starts", "polish_rel")
@@ -212,14 +213,32 @@ def polish_best(out: dict[str, Any], level_fn: Callable[[Any], Any], off: Any, s
     ``violations (K, R)`` and ``best``; the solve ran in ``z = (x - off) / scl``
     (``level_fn(z) -> (N,)``, box ``[zlo, zhi]``). The ``polish_starts`` best distinct
     rows are replaced by their polish and ``best`` is selected again; f is the
-    normalised candidate at each row's λ.
+    normalised candidate at each row's λ. The same as :func:`polish_pick`, then
+    :func:`polish` of each picked row, then :func:`polish_merge` (the pieces the
+    threaded solve runs apart).
     """
+    cfg = polish_config(out["lv"].shape[1], opts)
+    rows, zs = polish_pick(out, off, scl, opts)
+    zp = lax.map(lambda z: polish(level_fn, z, zlo, zhi, cfg), zs)
+    return polish_merge(out, rows, zp, level_fn, off, scl, zlo, zhi, opts, rb, data)
+
+
+def polish_pick(out: dict[str, Any], off: Any, scl: Any, opts: dict[str, Any]
+                ) -> tuple[Any, Any]:
+    """The rows ``(m,)`` :func:`polish_best` polishes and their points ``z (m, n)``."""
+    cfg = polish_config(out["lv"].shape[1], opts)
+    zs = (out["x"] - off) / scl
+    rows = _distinct_best(out["lv"], out["f"], zs, min(cfg.n_polish, zs.shape[0]), cfg.tol,
+                          cfg.dedup)
+    return rows, zs[rows]
+
+
+def polish_merge(out: dict[str, Any], rows: Any, zp: Any, level_fn: Callable[[Any], Any],
+                 off: Any, scl: Any, zlo: Any, zhi: Any, opts: dict[str, Any], rb: Any,
+                 data: Any) -> dict[str, Any]:
+    """``out`` with ``rows`` replaced by their polished points ``zp (m, n)``, best again."""
     n_lv = out["lv"].shape[1]
     cfg = polish_config(n_lv, opts)
-    k = out["x"].shape[0]
-    zs = (out["x"] - off) / scl
-    rows = _distinct_best(out["lv"], out["f"], zs, min(cfg.n_polish, k), cfg.tol, cfg.dedup)
-    zp = lax.map(lambda z: polish(level_fn, z, zlo, zhi, cfg), zs[rows])
     xp = jnp.clip(off + scl * zp, off + scl * zlo, off + scl * zhi)
     lvp = jax.vmap(level_fn)(zp)
     w = jnp.exp(-jnp.arange(n_lv)[None, :] * jnp.log(out["lam"][rows])[:, None])

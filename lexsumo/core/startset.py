@@ -4,8 +4,9 @@
 ``StartSplit`` solves them on ``solver.threads`` threads at once: the rows are cut into
 contiguous chunks (sizes differ by at most one), each chunk is one jitted call of the
 solver's ``_solve_rows`` on its own thread (XLA releases the GIL while it runs), and the
-best start is chosen over all rows as in the one-call solve (``_finish``: selection, and
-lex-polish's polish, in one more jitted call). Each start's descent is the same
+best start is chosen over all rows as in the one-call solve (``_finish``: the selection in
+one more jitted call; lex-polish: its picked rows polished one per thread too, then merged
+and selected). Each start's descent is the same
 computation either way, so the result is the same; measured on 2 cores, 8 starts of the
 16-agent planner: 24.1 ms in one call, 13.6 ms as 2 x 4 (docs/SOLVERS.md).
 """
@@ -18,6 +19,8 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 import numpy as np
+
+from lexsumo.core.polish import polish, polish_config, polish_merge, polish_pick
 
 __all__ = ["StartSplit", "start_points"]
 
@@ -60,6 +63,25 @@ class StartSplit:
         self._points = jax.jit(start_points, static_argnums=(4, 5))
         self._rows = jax.jit(solver._solve_rows)
         self._finish = jax.jit(solver._finish)
+        if solver.method == "lex-polish":  # the polished rows on the threads too
+            self._pick = jax.jit(self._pick_rows)
+            self._polish = jax.jit(self._polish_row)
+            self._merge = jax.jit(self._merge_rows)
+
+    def _pick_rows(self, out: dict[str, Any], lo: Any, hi: Any, data: Any) -> Any:
+        off, scl, *_ = self.solver._frame(lo, hi, data)
+        return polish_pick(out, off, scl, self.solver.opts)
+
+    def _polish_row(self, z: Any, lo: Any, hi: Any, data: Any) -> Any:
+        s = self.solver
+        _, _, zlo, zhi, level_fn = s._frame(lo, hi, data)
+        return polish(level_fn, z, zlo, zhi, polish_config(s.rb.n_levels, s.opts))
+
+    def _merge_rows(self, out: dict[str, Any], rows: Any, zp: Any, lo: Any, hi: Any,
+                    data: Any) -> dict[str, Any]:
+        s = self.solver
+        off, scl, zlo, zhi, level_fn = s._frame(lo, hi, data)
+        return polish_merge(out, rows, zp, level_fn, off, scl, zlo, zhi, s.opts, s.rb, data)
 
     def __call__(self, x0: Any, lo: Any, hi: Any, data: Any, seed: int) -> dict[str, Any]:
         s = self.solver
@@ -69,4 +91,10 @@ class StartSplit:
                 for c in chunks]
         parts = [f.result() for f in futs]
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-        return jax.device_get(self._finish(out, lo, hi, data))
+        if s.method != "lex-polish":
+            return jax.device_get(self._finish(out, lo, hi, data))
+        rows, zs = self._pick(out, lo, hi, data)
+        futs = [_pool(s.threads).submit(lambda z: self._polish(z, lo, hi, data), z)
+                for z in np.asarray(zs)]
+        zp = np.stack([np.asarray(f.result()) for f in futs])
+        return jax.device_get(self._merge(out, rows, zp, lo, hi, data))
