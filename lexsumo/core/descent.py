@@ -118,9 +118,11 @@ def _terms_and_weights(cfg: DescentConfig) -> tuple[Callable, Callable]:
 
 
 def descend(
-    cfg: DescentConfig, level_fn: Callable[[Any], Any], x0: Any, lo: Any, hi: Any
+    cfg: DescentConfig, level_fn: Callable[[Any], Any], x0: Any, lo: Any, hi: Any,
+    lam0: Any = None,
 ) -> dict[str, Any]:
-    """One projected-descent solve from ``x0 (n,)`` in the box ``[lo, hi]`` (traceable).
+    """One projected-descent solve from ``x0 (n,)`` in the box ``[lo, hi]`` (traceable);
+    ``lam0`` (traced scalar) the initial λ instead of ``cfg.lam0``.
 
     ``level_fn(x) -> (N,)`` level violations. Returns a dict with ``x (n,)``, ``lv (N,)``,
     ``f`` (objective at the final λ), ``lam``, ``iterations``, ``converged``, ``sigma``
@@ -189,7 +191,7 @@ def descend(
         bb0 = {"x_prev": x0 * 0.0, "g_prev": x0 * 0.0, "j_prev": jnp.asarray(-1)}
     state0 = {
         "x": jnp.clip(x0, lo, hi),
-        "lam": jnp.asarray(cfg.lam0, dtype=jnp.float64),
+        "lam": jnp.asarray(cfg.lam0 if lam0 is None else lam0, dtype=jnp.float64),
         "step": jnp.asarray(cfg.step0 / cfg.grow, dtype=jnp.float64),
         "it": jnp.asarray(0),
         "inner": jnp.asarray(0),

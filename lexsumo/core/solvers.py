@@ -53,7 +53,7 @@ import numpy as np
 from lexsumo.core.descent import DEFAULTS, DescentConfig, descend
 from lexsumo.core.polish import POLISH_OPTIONS, polish_best
 from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
-from lexsumo.core.startset import StartSplit, start_points
+from lexsumo.core.startset import StartSplit, keep_better_starts, start_points
 
 METHODS = ("central-path", "time-scale", "preemptive", "weighted-sum", "dws", "lex-polish")
 
@@ -61,7 +61,7 @@ __all__ = ["METHODS", "SolveResult", "Solver", "make_solver", "solve", "select_b
 
 _GRAD = ("max_iter", "min_iter", "gtol", "xtol", "step0", "step_max", "step_min", "step_rule",
          "grow", "beta", "c1", "max_ls", "start_scale", "tol", "history", "scale")
-_LAM = ("lam0", "rho", "lam_max")
+_LAM = ("lam0", "rho", "lam_max", "keep_start", "lam0_starts")
 OPTIONS = {
     "time-scale": _GRAD + _LAM + ("schedule", "k", "k_max"),
     "central-path": _GRAD + _LAM + ("inner_max",),
@@ -137,6 +137,15 @@ def _check_options(method: str, options: dict[str, Any]) -> dict[str, Any]:
         v = opts.get(key, 1)
         if isinstance(v, bool) or not (isinstance(v, int) and 1 <= v <= 10_000_000):
             raise ValueError(f"option {key}: expected an integer >= 1 (<= 1e7), got {v!r}")
+    ls = opts.get("lam0_starts")
+    if ls is not None and (isinstance(ls, str) or not isinstance(ls, list | tuple) or not ls
+                           or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                                      and np.isfinite(v) and 0 < v <= opts.get("lam_max", 1e8)
+                                      for v in ls)):
+        raise ValueError(f"option lam0_starts: expected a list of numbers in (0, lam_max], "
+                         f"got {ls!r}")
+    if not isinstance(opts.get("keep_start", False), bool):
+        raise ValueError(f"option keep_start: expected true or false, got {opts['keep_start']!r}")
     if opts.get("schedule", "geometric") not in ("geometric", "adaptive"):
         raise ValueError(
             f"option schedule: expected 'geometric' or 'adaptive', got {opts['schedule']!r}"
@@ -237,6 +246,11 @@ class Solver:
         self.opts = _check_options(method, dict(options))
         self.rb, self.method, self.n_dim, self.starts = rb, method, int(n_dim), int(starts)
         self.tol = float(self.opts.get("tol", RANK_TOL))
+        lam0s = self.opts.get("lam0_starts")
+        self.lam0s = None if lam0s is None else tuple(float(v) for v in lam0s)
+        if self.lam0s is not None and self.starts % len(self.lam0s):
+            raise ValueError(f"option lam0_starts: starts = {self.starts} is not a multiple "
+                             f"of its {len(self.lam0s)} values")
         self.start_scale = float(self.opts.get("start_scale", 1.0))
         self.box_scale = self.opts.get("scale", "box") == "box"
         self.n_traces = 0
@@ -269,22 +283,38 @@ class Solver:
 
         return off, scl, (lo - off) / scl, (hi - off) / scl, level_fn
 
-    def _solve_rows(self, xs: Any, lo: Any, hi: Any, data: Any) -> dict[str, Any]:
-        """Each start row of ``xs (k, n)`` descended (traceable): per start x, lv, f, ..."""
+    def _points(self, x0: Any, lo: Any, hi: Any, seed: Any) -> tuple[Any, Any]:
+        """The K start rows ``(K, n)`` and their initial λ ``(K,)`` (traceable): with
+        ``lam0_starts`` (S values), K / S points, each solved from every λ0 (row r: point
+        r mod K/S, λ0 number r div K/S)."""
+        if self.lam0s is None:
+            xs = start_points(x0, lo, hi, seed, self.starts, self.start_scale)
+            return xs, jnp.full(self.starts, self.cfg.lam0)
+        p = self.starts // len(self.lam0s)
+        xs = start_points(jnp.atleast_2d(x0)[:p], lo, hi, seed, p, self.start_scale)
+        return (jnp.tile(xs, (len(self.lam0s), 1)),
+                jnp.repeat(jnp.asarray(self.lam0s, jnp.float64), p))
+
+    def _solve_rows(self, xs: Any, lam0: Any, lo: Any, hi: Any, data: Any) -> dict[str, Any]:
+        """Each start row of ``xs (k, n)`` descended from λ ``lam0 (k,)`` (traceable): per
+        start x, lv, f, ..."""
         self.n_traces += 1  # runs at trace time only
         off, scl, zlo, zhi, level_fn = self._frame(lo, hi, data)
         cfg = self.cfg
 
         # starts one after another (lax.map), not vmapped: a vmapped while loop runs every
         # start to the slowest one and was measured 5-9x slower than K separate solves
-        def one(s: Any) -> dict[str, Any]:
-            return descend(cfg, level_fn, (s - off) / scl, zlo, zhi)
+        def one(a: tuple[Any, Any]) -> dict[str, Any]:
+            return descend(cfg, level_fn, (a[0] - off) / scl, zlo, zhi, a[1])
 
         if xs.shape[0] == 1:
-            out = jax.tree_util.tree_map(lambda a: a[None], one(xs[0]))
+            out = jax.tree_util.tree_map(lambda a: a[None], one((xs[0], lam0[0])))
         else:
-            out = jax.lax.map(one, xs)
+            out = jax.lax.map(one, (xs, lam0))
         out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
+        if self.opts.get("keep_start", False):
+            xs = jnp.clip(xs, lo, hi)
+            out = keep_better_starts(out, xs, jax.vmap(level_fn)((xs - off) / scl), self.tol)
         out["violations"] = jax.vmap(lambda x: self.rb.eval_jax(x, data))(out["x"])
         return out
 
@@ -298,8 +328,8 @@ class Solver:
         return out
 
     def _run(self, x0: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
-        xs = start_points(x0, lo, hi, seed, self.starts, self.start_scale)
-        return self._finish(self._solve_rows(xs, lo, hi, data), lo, hi, data)
+        xs, lam0 = self._points(x0, lo, hi, seed)
+        return self._finish(self._solve_rows(xs, lam0, lo, hi, data), lo, hi, data)
 
     def check(self, x0: Any, data: Any = None) -> np.ndarray:
         """Validate every rule's output at x0 (see ``Rulebook.check``)."""

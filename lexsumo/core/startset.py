@@ -21,8 +21,9 @@ import jax.numpy as jnp
 import numpy as np
 
 from lexsumo.core.polish import polish, polish_config, polish_merge, polish_pick
+from lexsumo.core.rulebook import select_best
 
-__all__ = ["StartSplit", "start_points"]
+__all__ = ["StartSplit", "keep_better_starts", "start_points"]
 
 
 def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
@@ -44,6 +45,25 @@ def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> 
     return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
 
 
+def keep_better_starts(out: dict[str, Any], xs: Any, lv0: Any, tol: float) -> dict[str, Any]:
+    """Option ``keep_start`` (traceable): each start's result is its descent's end point,
+    or the start itself ``xs (k, n)`` (levels ``lv0 (k, N)``) where that is
+    lexicographically better (``select_best`` of the pair, f at the row's final λ): a
+    continuation from a good start need not end worse than it began (at λ0 = 1 the lower
+    levels pull the descent off a braking start that every higher level accepts)."""
+    n_lv = lv0.shape[1]
+    w = jnp.exp(-jnp.arange(n_lv)[None, :] * jnp.log(out["lam"])[:, None])
+    f0 = jnp.sum(w * lv0, axis=1)
+    pick = jax.vmap(lambda a, b, fa, fb: select_best(jnp.stack([a, b]), jnp.stack([fa, fb]),
+                                                     tol))(out["lv"], lv0, out["f"], f0)
+    take = pick == 1
+    new = dict(out)
+    new["x"] = jnp.where(take[:, None], xs, out["x"])
+    new["lv"] = jnp.where(take[:, None], lv0, out["lv"])
+    new["f"] = jnp.where(take, f0, out["f"])
+    return new
+
+
 _POOLS: dict[int, ThreadPoolExecutor] = {}  # threads -> the pool all solvers share
 
 
@@ -60,7 +80,7 @@ class StartSplit:
 
     def __init__(self, solver: Any) -> None:
         self.solver = solver
-        self._points = jax.jit(start_points, static_argnums=(4, 5))
+        self._points = jax.jit(solver._points)
         self._rows = jax.jit(solver._solve_rows)
         self._finish = jax.jit(solver._finish)
         if solver.method == "lex-polish":  # the polished rows on the threads too
@@ -85,10 +105,11 @@ class StartSplit:
 
     def __call__(self, x0: Any, lo: Any, hi: Any, data: Any, seed: int) -> dict[str, Any]:
         s = self.solver
-        xs = np.asarray(self._points(x0, lo, hi, np.int64(seed), s.starts, s.start_scale))
-        chunks = np.array_split(xs, s.threads)
-        futs = [_pool(s.threads).submit(lambda c: jax.device_get(self._rows(c, lo, hi, data)), c)
-                for c in chunks]
+        xs, lam0 = (np.asarray(a) for a in self._points(x0, lo, hi, np.int64(seed)))
+        chunks = zip(np.array_split(xs, s.threads), np.array_split(lam0, s.threads),
+                     strict=True)
+        futs = [_pool(s.threads).submit(
+            lambda c: jax.device_get(self._rows(c[0], c[1], lo, hi, data)), c) for c in chunks]
         parts = [f.result() for f in futs]
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         if s.method != "lex-polish":

@@ -158,6 +158,32 @@ def test_starts_split_over_threads_give_the_same_result(well_rb, method) -> None
         lx.make_solver(well_rb, method, 2, starts=2, threads=0)
 
 
+def test_keep_start_never_ends_worse_than_the_start() -> None:
+    """At λ0 = 1 the lower rule pulls the descent out of the top rule's set; with a short
+    budget it ends there (rank 0) although the start satisfied the top rule (rank 1);
+    keep_start returns the start instead. lam0_starts solves each point from every λ0."""
+    rb = lx.Rulebook([lx.Rule("box", lambda x: jnp.maximum(0.0, jnp.abs(x[0]) - 1.0) ** 2),
+                      lx.Rule("far", lambda x: (x[0] - 5.0) ** 2 + x[1] ** 2)])
+    box, x0 = (np.full(2, -10.0), np.full(2, 10.0)), np.zeros(2)
+    plain = lx.make_solver(rb, "time-scale", 2, max_iter=2)(x0, *box)
+    kept = lx.make_solver(rb, "time-scale", 2, max_iter=2, keep_start=True)(x0, *box)
+    assert plain.rank == 0 and plain.x[0] > 1.0
+    assert kept.rank == 1 and np.array_equal(kept.x, x0)
+    two = lx.make_solver(rb, "time-scale", 2, starts=4, max_iter=2, lam0_starts=[1.0, 1e6])
+    res = two(x0, *box, seed=2)
+    np.testing.assert_array_equal(two._points(x0, *box, 2)[0][:2], two._points(x0, *box, 2)[0][2:])
+    assert res.rank_all[0] == 0 and res.rank_all[2] == 1  # λ0 = 1e6 holds the box
+    split = lx.make_solver(rb, "time-scale", 2, starts=4, max_iter=2, lam0_starts=[1.0, 1e6],
+                           threads=2)(x0, *box, seed=2)
+    np.testing.assert_array_equal(split.x_all, res.x_all)
+    with pytest.raises(ValueError, match="option lam0_starts: starts = 3 is not a multiple"):
+        lx.make_solver(rb, "time-scale", 2, starts=3, lam0_starts=[1.0, 10.0])
+    with pytest.raises(ValueError, match="option lam0_starts: expected a list of numbers"):
+        lx.make_solver(rb, "time-scale", 2, starts=2, lam0_starts=[1.0, -1.0])
+    with pytest.raises(ValueError, match="option keep_start: expected true or false"):
+        lx.make_solver(rb, "time-scale", 2, keep_start=1)
+
+
 class Shift(NamedTuple):
     c: jnp.ndarray  # (2,)
     w: jnp.ndarray  # ()
