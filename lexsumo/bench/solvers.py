@@ -2,7 +2,8 @@
 
 For every case in ``lexsumo.bench.problems`` the same seeded instances (x0, data) are
 solved by every method (time-scale with the geometric and the adaptive λ schedule,
-central-path, preemptive, weighted-sum, dws) with 1 and 16 starts. The first call of
+central-path, preemptive, weighted-sum, dws; the planner's time-scale options, lex-polish)
+with 1 and 16 starts. The first call of
 each solver (compilation) is timed separately and excluded. ``min_rank_share`` is the
 share of instances whose returned rank equals the minimum rank: the case's known
 minimum rank, else the lowest-violating rank any run reached on that instance.
@@ -33,12 +34,18 @@ CONFIGS: list[tuple[str, str, dict[str, Any]]] = [
     ("preemptive", "-", {}),
     ("weighted-sum", "-", {}),
     ("dws", "-", {}),
+    # the planner's time-scale (two initial λ, kept starts; 1 start: λ0 = 1 only) and the
+    # new lex-polish method
+    ("time-scale", "2 lam0 + keep", {"lam0_starts": [1.0, 10.0], "keep_start": True}),
+    ("lex-polish", "geometric", {}),
 ]
 
 
 def _run_config(
     case: Case, method: str, opts: dict[str, Any], starts: int, inst: list
 ) -> tuple[list[float], list[float], list[int], list[int], float]:
+    if starts % len(opts.get("lam0_starts", [1.0])):
+        opts = {k: v for k, v in opts.items() if k != "lam0_starts"}
     solver = make_solver(case.rb, method, len(case.lo), starts=starts, **opts)
     x0, d = inst[0]
     t0 = time.perf_counter()

@@ -29,11 +29,12 @@ __all__ = ["DEFAULT_RULEBOOK", "METHOD_OPTIONS", "RULEBOOKS", "SOLVER_FIELDS", "
 METHOD_OPTIONS: dict[str, dict[str, Any]] = {
     "central-path": {"max_iter": 200, "inner_max": 20, "rho": 10.0},
     # Algorithm 2: ρ = 5 per step reaches λ_max = 1e8 in 12 steps (the core's ρ = 1.5
-    # needs 46); measured on the case studies and the 16-agent scene: same ranks. Half the
-    # starts from λ0 = 1, half (the same points) from λ0 = 10, and a start kept where it
-    # beats its descent: at λ0 = 1 the lower rules pulled the descent off a braking start
-    # the higher rules accepted (bench quality: min rank 0.980 -> 0.990, same wall time)
-    "time-scale": {"rho": 5.0, "max_iter": 30, "keep_start": True, "lam0_starts": (1.0, 10.0)},
+    # needs 46); measured on the case studies and the 16-agent scene: same ranks. Not on by
+    # default: keep_start with lam0_starts (1, 10) (bench quality: min rank 0.980 -> 0.990
+    # at the same wall time), because in traffic the better decision is to stand: on the
+    # wheel's cross and A10KW at 0.1 s the ego stood 7-12 s where changing lanes violates
+    # route_lane and standing only progress (docs/SOLVERS.md)
+    "time-scale": {"rho": 5.0, "max_iter": 30},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }
@@ -220,10 +221,6 @@ class PlannerConfig:
     def solver_kwargs(self) -> dict[str, Any]:
         """``make_solver`` options: ``METHOD_OPTIONS``, ``solver_options``, then the fields."""
         opts = {**METHOD_OPTIONS.get(self.method, {}), **self.solver_options}
-        split = opts.get("lam0_starts")
-        if "lam0_starts" not in self.solver_options and split is not None and (
-                self.lambda0 is not None or self.starts % len(split)):
-            del opts["lam0_starts"]  # the default split fits neither lambda0 nor the starts
         for key, opt in SOLVER_FIELDS.items():
             if getattr(self, key) is not None:
                 opts[opt] = getattr(self, key)
