@@ -23,7 +23,7 @@ from typing import Any
 from lexsumo.batch.spec import BatchTask
 from lexsumo.batch.worker import TMP_PREFIX, commit_files, execute_task, record_failure
 
-__all__ = ["iter_local", "iter_ray", "WORKER_ENV"]
+__all__ = ["iter_local", "iter_ray", "WORKER_ENV", "worker_env"]
 
 #: environment of worker processes: single-threaded BLAS/XLA (set before JAX is imported)
 WORKER_ENV = {
@@ -37,7 +37,7 @@ MAX_ATTEMPTS = 3  # a run whose worker process dies is retried in a fresh pool
 
 
 @contextlib.contextmanager
-def _worker_env() -> Iterator[None]:
+def worker_env() -> Iterator[None]:
     """Set ``WORKER_ENV`` (without overriding the user's values) while the pool lives."""
     saved = {k: os.environ.get(k) for k in WORKER_ENV}
     for k, v in WORKER_ENV.items():
@@ -75,7 +75,7 @@ def iter_local(tasks: list[BatchTask], runs_dir: Path, workers: int,
     attempts = {t.run_id: 0 for t in tasks}
     pending = list(tasks)
     ctx = mp.get_context("spawn")
-    with _worker_env():
+    with worker_env():
         while pending:
             pool = ProcessPoolExecutor(max_workers=min(workers, len(pending)), mp_context=ctx,
                                        max_tasks_per_child=1 if isolate else None)

@@ -251,10 +251,13 @@ def _table(summary: list[dict[str, Any]]) -> str:
 
 
 def run_all(todo: list[dict[str, Any]], workers: int = 2) -> list[dict[str, Any]]:
-    """Run the pairs in ``workers`` processes, printing a line per finished pair."""
+    """Run the pairs in ``workers`` processes (single-threaded, as batch workers:
+    ``WORKER_ENV``), printing a line per finished pair."""
+    from lexsumo.batch.backends import worker_env
+
     rows: list[dict[str, Any]] = []
     ctx = multiprocessing.get_context("spawn")
-    with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, \
+    with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, worker_env(), \
             ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
         futs = [pool.submit(run_pair, c, tmp) for c in todo]
         for i, f in enumerate(futs):
