@@ -223,8 +223,7 @@ class Solver:
         else:
             out = jax.lax.map(one, (xs, lam0))
         out["x"] = jnp.clip(off + scl * out["x"], lo, hi)
-        if self.opts.get("keep_start", False):
-            xs = jnp.clip(xs, lo, hi)
+        if self.opts.get("keep_start", False):  # xs: start_points' rows, inside the box
             out = keep_better_starts(out, xs, jax.vmap(level_fn)((xs - off) / scl), self.tol)
         out["violations"] = jax.vmap(lambda x: self.rb.eval_jax(x, data))(out["x"])
         return out

@@ -6,9 +6,9 @@ contiguous chunks (sizes differ by at most one), each chunk is one jitted call o
 solver's ``_solve_rows`` on its own thread (XLA releases the GIL while it runs), and the
 best start is chosen over all rows as in the one-call solve (``_finish``: the selection in
 one more jitted call; lex-polish: its picked rows polished one per thread too, then merged
-and selected). Each start's descent is the same
-computation either way, so the result is the same; measured on 2 cores, 8 starts of the
-16-agent planner: 24.1 ms in one call, 13.6 ms as 2 x 4 (docs/SOLVERS.md).
+and selected). Each start's descent is the same computation either way, so the result is
+the same; measured on 2 cores, 8 starts of the 16-agent planner: 21.6 ms in one call,
+13.4 ms as 2 x 4 (``lexsumo bench planner``, docs/SOLVERS.md).
 """
 
 from __future__ import annotations
@@ -82,11 +82,12 @@ class StartSplit:
         self.solver = solver
         self._points = jax.jit(solver._points)
         self._rows = jax.jit(solver._solve_rows)
-        self._finish = jax.jit(solver._finish)
         if solver.method == "lex-polish":  # the polished rows on the threads too
             self._pick = jax.jit(self._pick_rows)
             self._polish = jax.jit(self._polish_row)
             self._merge = jax.jit(self._merge_rows)
+        else:
+            self._finish = jax.jit(solver._finish)
 
     def _pick_rows(self, out: dict[str, Any], lo: Any, hi: Any, data: Any) -> Any:
         off, scl, *_ = self.solver._frame(lo, hi, data)
