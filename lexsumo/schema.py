@@ -26,7 +26,8 @@ SUMO_METHOD = "sumo"
 
 BASE_COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "rank", "plan_ms",
                 "n_agents", "collision")
-EXTRA_COLUMNS = ("fallback", "sumo_collision", "route_s", "lat", "planned", "ttc_s")
+EXTRA_COLUMNS = ("fallback", "sumo_collision", "route_s", "lat", "planned", "ttc_s",
+                 "center_slack")
 #: steps.parquet columns other than the per-rule violations, in file order
 STEP_COLUMNS = BASE_COLUMNS + EXTRA_COLUMNS
 BOOL_COLUMNS = frozenset({"collision", "fallback", "sumo_collision", "planned"})
@@ -84,6 +85,7 @@ class StepRecord:
     lat: float = 0.0
     planned: bool = False
     ttc_s: float = math.inf
+    center_slack: float = 0.0  # m, the standstill recovery's widening of lane centering
     timing: StepTiming = field(default_factory=StepTiming)
 
     def row(self) -> dict[str, Any]:

@@ -96,6 +96,8 @@ class Scene(NamedTuple):
     area_xy: np.ndarray = np.zeros((MAX_AREAS, AREA_POINTS, 2))  # (J, Q, 2) m, the paved
     # polygon of a junction on the route (closed: the last vertex joins the first)
     area_mask: np.ndarray = np.zeros(MAX_AREAS, dtype=bool)  # (J,) bool, valid polygons
+    center_slack: np.ndarray = np.zeros(())  # () m added to lane_centering's tolerance
+    # (0; a standstill recovery widens it, lexsumo.driving.recovery)
 
 
 def _pad(a: np.ndarray, n: int, fill: float = 0.0) -> np.ndarray:

@@ -133,7 +133,8 @@ _RANGES = {"ego_v": (0.0, SPEED_MAX), "goal_xy": (-COORD_MAX, COORD_MAX),
            "lane_speed": (0.0, SPEED_MAX), "agent_heading": (-HEADING_MAX, HEADING_MAX),
            "agent_length": (_POS, SIZE_MAX), "agent_width": (_POS, SIZE_MAX),
            "agent_mass": (_POS, MASS_MAX), "agent_xy": (-COORD_MAX, COORD_MAX),
-           "agent_vel": (-SPEED_MAX, SPEED_MAX), "area_xy": (-COORD_MAX, COORD_MAX)}
+           "agent_vel": (-SPEED_MAX, SPEED_MAX), "area_xy": (-COORD_MAX, COORD_MAX),
+           "center_slack": (0.0, SIZE_MAX)}
 _LANE_FIELDS = ("lane_xy", "lane_width", "lane_speed")
 _AGENT_FIELDS = ("agent_heading", "agent_length", "agent_width", "agent_mass", "agent_xy",
                  "agent_vel", "agent_kind")
@@ -195,6 +196,7 @@ def check_fields(scene: Any) -> None:
     lm = np.asarray(scene.lane_mask, bool)
     am = np.asarray(scene.agent_mask, bool)
     _bounded(scene.ego_v, "scene.ego_v", 0.0, SPEED_MAX)
+    _bounded(getattr(scene, "center_slack", 0.0), "scene.center_slack", 0.0, SIZE_MAX)
     _coords(scene.goal_xy, "scene.goal_xy", (2,))
     _coords(np.asarray(scene.lane_xy)[lm], "scene.lane_xy", None)
     for name, arr, mask, lo, hi, open_lo in (

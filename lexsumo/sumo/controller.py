@@ -52,9 +52,10 @@ import numpy as np
 
 from lexsumo.driving.dynamics import VehicleParams, step_np
 from lexsumo.driving.interface import PlannerLike
-from lexsumo.driving.scene import EgoState, Scene, world_to_local
+from lexsumo.driving.recovery import StandstillRecovery
+from lexsumo.driving.scene import EgoState, Scene
 from lexsumo.schema import SUMO_METHOD, StepRecord, StepTiming
-from lexsumo.sumo.convert import local_pose, rebase_scene, schedule
+from lexsumo.sumo.convert import local_pose, schedule, sub_scene
 from lexsumo.sumo.egolink import EgoFault, EgoLink, RouteExtender, make_planner, vehicle_explicit
 from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.gui import GuiView
@@ -131,6 +132,7 @@ class EgoController:
                                and not vehicle_explicit(planner))
         self.params = VehicleParams.from_dict(self.planner.config.vehicle)
         self.rule_names = tuple(self.planner.rule_names)
+        self.recovery = StandstillRecovery(self.rule_names)
         self.method = method
         self.observe = method == SUMO_METHOD
         self.radius = float(radius)
@@ -291,18 +293,22 @@ class EgoController:
         per = self.perception.perceive(st, t, self._walls(st))
         own_coll = footprints_overlap(st, self.length, self.width, per.agents)
         t1 = time.perf_counter()
-        ex = self._execute(st, per.scene, t, force=False)
+        # plans see the standstill recovery's slack; the record scores the plain Scene
+        scene = self.recovery.apply(per.scene)
+        ex = self._execute(st, scene, t, force=False)
         t2 = time.perf_counter()
         viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
         t3 = time.perf_counter()
-        if self.substeps == 1 and not ex["planned"] and self._surprised(viol):
+        if (self.substeps == 1 and not ex["planned"] and scene is per.scene
+                and self._surprised(viol)):
             # event-triggered re-plan: executing the stored plan would now violate a rule
             # it was planned to satisfy (e.g. a leader braked): plan again at once
-            ex = self._execute(st, per.scene, t, force=True)
+            ex = self._execute(st, scene, t, force=True)
             t2 = time.perf_counter()
             viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
             t3 = time.perf_counter()
         self._since_plan = ex["since"]
+        self.recovery.update(t, st.v, ex["plan"].rank, viol.get("lane_centering", 0.0) <= 0.0)
         new_st = ex["state"]
         self.link.command(new_st, ex["accel_cmd"])
         s_new, lat_new = self.route.project(np.array([new_st.x, new_st.y]))
@@ -320,7 +326,8 @@ class EgoController:
                             actuate_ms=((t2 - t1) - ex["plan_ms"] * 1e-3 + (t4 - t3)) * 1e3)
         return self._record(t, st, u0[0], u0[1], plan.rank, per, sumo_coll or own_coll,
                             sumo_coll, viol, plan_ms=ex["plan_ms"], fallback=ex["fallback"],
-                            planned=ex["planned"], timing=timing)
+                            planned=ex["planned"], timing=timing,
+                            center_slack=float(np.asarray(scene.center_slack)))
 
     def _replan(self, scene: Scene, t: float) -> float:
         """Plan from ``scene`` at ``t`` s; the plan's solve time ms."""
@@ -347,7 +354,7 @@ class EgoController:
         for k in range(n):
             if force or self._plan is None or since >= self.replan_every:
                 cur = EgoState(*map(float, x))
-                sub = scene if k == 0 else self._sub_scene(scene, st, cur, k * h)
+                sub = scene if k == 0 else sub_scene(self.perception, scene, st, cur, k * h)
                 plan_ms += self._replan(sub, t + k * h)
                 self.gui.show_plan(self._plan, cur)
                 planned, since, force = True, 0, False
@@ -367,21 +374,6 @@ class EgoController:
                 "plan": first_plan, "plan_ms": plan_ms, "planned": planned,
                 "fallback": fallback, "since": since,
                 "accel_cmd": float(u0[0]) if n == 1 else a_sum / n}
-
-    def _sub_scene(self, scene: Scene, st: EgoState, cur: EgoState, tau: float) -> Scene:
-        """``scene`` (perceived at ``st``) re-expressed at the sub-step state ``cur``,
-        ``tau`` s later, with the lanes around ``cur`` (network geometry, no SUMO read)
-        and the route lanes' anticipatory limit at ``cur``'s arc length."""
-        assert self.perception is not None and self.route is not None
-        sub = self.perception.keep_followers(
-            rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau))
-        xy = np.array([cur.x, cur.y])
-        s_sub, _ = self.route.project(xy)
-        lw = self.perception._lanes_world(xy, cur.yaw)
-        return sub._replace(lane_xy=world_to_local(cur, lw["xy"]) * lw["mask"][:, None, None],
-                            lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
-                            lane_speed=self.perception.route_speed(lw, s_sub),
-                            lane_mask=lw["mask"].copy())
 
     def _surprised(self, viol: dict[str, float]) -> bool:
         """The executed step violates a rule ranked above the stored plan's rank."""

@@ -6,7 +6,8 @@
   CCW from +x: ``ψ = radians(90 - angle)``.
 
 :func:`rebase_scene` re-expresses a local-frame Scene in the frame of a later ego pose
-(the controller's re-plans inside a SUMO step longer than ``planner.dt``);
+and :func:`sub_scene` adds the lanes there (the controller's re-plans inside a SUMO step
+longer than ``planner.dt``);
 :func:`schedule` relates SUMO's step to the planner's.
 """
 
@@ -14,10 +15,11 @@ from __future__ import annotations
 
 import math
 import warnings
+from typing import Any
 
 import numpy as np
 
-from lexsumo.driving.scene import EgoState, Scene
+from lexsumo.driving.scene import EgoState, Scene, world_to_local
 
 
 def yaw_from_angle(angle_deg: float) -> float:
@@ -112,3 +114,20 @@ def schedule(dt: float, plan_dt: float, replan_every: int | None) -> tuple[int, 
     if replan_every is None:
         replan_every = 1 if n > 1 else max(1, int(round(plan_dt / dt)))
     return n, int(replan_every)
+
+
+def sub_scene(perception: Any, scene: Scene, st: EgoState, cur: EgoState, tau: float
+              ) -> Scene:
+    """``scene`` (perceived at ``st``) re-expressed at the sub-step state ``cur``, ``tau``
+    s later (:func:`rebase_scene`), with ``perception``'s lanes around ``cur`` (network
+    geometry, no SUMO read) and the route lanes' anticipatory limit at ``cur``'s arc
+    length; ``perception`` a :class:`lexsumo.sumo.perceive.Perception`."""
+    sub = perception.keep_followers(
+        rebase_scene(scene, local_pose(st, cur.x, cur.y, cur.yaw), cur.v, tau))
+    xy = np.array([cur.x, cur.y])
+    s_sub, _ = perception.route.project(xy)
+    lw = perception._lanes_world(xy, cur.yaw)
+    return sub._replace(lane_xy=world_to_local(cur, lw["xy"]) * lw["mask"][:, None, None],
+                        lane_width=lw["width"].copy(), lane_ok=lw["ok"].copy(),
+                        lane_speed=perception.route_speed(lw, s_sub),
+                        lane_mask=lw["mask"].copy())

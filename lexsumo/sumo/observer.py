@@ -145,7 +145,7 @@ def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: floa
                 steer: float, rank: int, per: Perceived, collision: bool,
                 sumo_collision: bool, viol: dict[str, float] | None, *, plan_ms: float = 0.0,
                 fallback: bool = False, planned: bool = False,
-                timing: StepTiming | None = None,
+                timing: StepTiming | None = None, center_slack: float = 0.0,
                 size: tuple[float, float] = (0.0, 0.0), cls: type = StepRecord) -> StepRecord:
     """The one StepRecord builder: state ``st`` at ``t`` s, the executed input, the
     violations of ``rule_names``; ``size`` the ego's (length, width) m for the TTC;
@@ -157,7 +157,8 @@ def make_record(rule_names: tuple[str, ...], t: float, st: EgoState, accel: floa
         violations={} if viol is None else {name: float(viol[name]) for name in rule_names},
         fallback=bool(fallback), sumo_collision=bool(sumo_collision),
         route_s=float(per.route_s), lat=float(per.route_lat), planned=planned,
-        ttc_s=ttc(per.scene, *size), timing=timing or StepTiming())
+        ttc_s=ttc(per.scene, *size), center_slack=float(center_slack),
+        timing=timing or StepTiming())
 
 
 def observe_step(ctrl: Any, t: float) -> StepRecord | None:

@@ -132,6 +132,15 @@ def test_lane_centering_any_lane_versus_matching_lanes_only() -> None:
     assert float(ok_only(st, TIMES, SCENE)) > 0.0
 
 
+def test_lane_centering_tolerance_widens_by_the_scene_slack() -> None:
+    fn = get_rule("lane_centering", tolerance=0.5).fn
+    st = _traj(0.8, 10.0)  # 0.8 m off the centre: 0.3 m beyond the tolerance
+    assert float(fn(st, TIMES, SCENE)) == pytest.approx(15 * 0.3**2)
+    assert float(fn(st, TIMES, SCENE._replace(center_slack=np.asarray(0.25)))) == \
+        pytest.approx(15 * 0.05**2)
+    assert float(fn(st, TIMES, SCENE._replace(center_slack=np.asarray(0.5)))) == 0.0
+
+
 def test_speed_limit_uses_the_nearest_lane() -> None:
     lanes = [dict(LANES[0]), dict(LANES[1], speed=20.0)]
     sc = make_scene(lanes, [], (180.0, 0.0), 15.0)

@@ -12,6 +12,7 @@ All missed targets are reported together.
 
 from __future__ import annotations
 
+import pandas as pd
 import pytest
 
 from lexsumo.bench import cities
@@ -80,3 +81,22 @@ def test_planner_meets_the_city_targets(network, begin, duration, tmp_path):
         ("stop while SUMO moved", p["stop_while_sumo_moved_s"] <= t["max_stop_s"]),
     ] if not ok]
     assert not missed, f"{missed}: {figures}; ranks {p['ranks']} | {s['ranks']}"
+
+
+@pytest.mark.sumo
+def test_standstill_recovery_drives_out_of_a_roundabout_exit(tmp_path):
+    # at 1 s steps ego 1 stopped at an angle in an exit, where every motion left lane
+    # centering's band and standing violated only progress: it stood 19 s, then swerved
+    # off the road when a car came up behind (0.72x SUMO's distance, 33 % off the road);
+    # the standstill recovery widens centering after 2 s and the ego drives on
+    case = {"network": "roundabout", "step": 1.0, "ego": 1,
+            "begin": cities.OWN["roundabout"] + 20.0, "duration": 40.0}
+    row = cities.run_pair(case, tmp_path)
+    p, figures = row["planner"], cities._line(row)
+    assert row["same_ego"] and row["sumo"]["distance_m"] > 20.0, figures
+    assert row["distance_ratio"] >= cities.TARGETS["distance_ratio"], figures
+    assert p["offroad_share"] <= cities.TARGETS["offroad_share"], figures
+    assert p["collisions"] == 0, figures
+    steps = pd.read_parquet(tmp_path / "roundabout_1_1" / "planner" / "steps.parquet")
+    assert (steps["center_slack"] > 0).any(), "the recovery did not act"
+    assert steps["center_slack"].iloc[-1] == 0.0  # released once driving centred again

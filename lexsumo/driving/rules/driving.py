@@ -228,8 +228,10 @@ def speed_limit(tolerance: float = 0.0) -> RuleFn:
 def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
     """Distance of the ego centre to the centre line of the lane it is in (m²).
 
-    ``Σ_k max(0, min_lanes d_lane - tol)^2``; ``lanes="any"`` (the paper: the current lane,
-    whatever its direction) or ``"ok"`` (only lanes matching the route).
+    ``Σ_k max(0, min_lanes d_lane - tol - slack)^2``; ``lanes="any"`` (the paper: the
+    current lane, whatever its direction) or ``"ok"`` (only lanes matching the route);
+    ``slack`` = ``scene.center_slack`` m (0 unless a standstill recovery widened it,
+    :mod:`lexsumo.driving.recovery`).
     """
     tol = _positive("tolerance", tolerance, True)
     if lanes not in ("any", "ok"):
@@ -239,7 +241,7 @@ def lane_centering(tolerance: float = 0.1, lanes: str = "any") -> RuleFn:
         dist, _ = _nearest_lane(lane)
         sel = scene.lane_mask if lanes == "any" else \
             scene.lane_mask & (scene.lane_ok > LANE_DRIVABLE)
-        g = jnp.maximum(0.0, _min_over(dist, sel) - tol)
+        g = jnp.maximum(0.0, _min_over(dist, sel) - tol - scene.center_slack)
         return jnp.sum(g * g)
 
     return split_rule(core, uses_lane=True)
