@@ -167,6 +167,8 @@ def metrics(run: dict[str, Any], dt: float, other: Any | None = None) -> dict[st
            "red_detail": [f"{c.tls}:{c.link}@{c.t:g}" for c in watch.red_crossings],
            "offroad_share": float((df["drivable_area"] > RANK_TOL).mean()) if len(df) else 0.0,
            "longest_stop_s": _longest(stopped, dt),
+           "recovery_s": float((df["center_slack"] > 0).sum() * dt)
+           if "center_slack" in df else 0.0,
            "ranks": {int(k): int(v) for k, v in df["rank"].value_counts().sort_index().items()},
            "wall_s": round(run["wall_s"], 1)}
     if other is not None:

@@ -103,6 +103,8 @@ def summarise(rows: list[dict[str, Any]], rule_names: tuple[str, ...], dt: float
         "collision_steps": int(sum(r["collision"] for r in rows)),
         "sumo_collision": any(r["sumo_collision"] for r in rows),
         "fallback_steps": int(sum(r["fallback"] for r in rows)),
+        # s of plans with the standstill recovery's slack (lexsumo.driving.recovery)
+        "recovery_s": float(sum(r.get("center_slack", 0.0) > 0.0 for r in rows) * dt),
         "distance_m": float(sum(r["speed"] for r in rows) * dt),
         "min_speed": float(min((r["speed"] for r in rows), default=0.0)),
         "mean_speed": float(np.mean([r["speed"] for r in rows])) if rows else 0.0,

@@ -100,3 +100,5 @@ def test_standstill_recovery_drives_out_of_a_roundabout_exit(tmp_path):
     steps = pd.read_parquet(tmp_path / "roundabout_1_1" / "planner" / "steps.parquet")
     assert (steps["center_slack"] > 0).any(), "the recovery did not act"
     assert steps["center_slack"].iloc[-1] == 0.0  # released once driving centred again
+    dt = row["step_length"]
+    assert row["planner"]["recovery_s"] == pytest.approx((steps["center_slack"] > 0).sum() * dt)
