@@ -24,6 +24,8 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
+import signal
+import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
@@ -252,25 +254,48 @@ def _table(summary: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def run_all(todo: list[dict[str, Any]], workers: int = 2) -> list[dict[str, Any]]:
+def _sigterm(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def run_all(todo: list[dict[str, Any]], workers: int = 2
+            ) -> tuple[list[dict[str, Any]], bool]:
     """Run the pairs in ``workers`` processes (single-threaded, as batch workers:
-    ``WORKER_ENV``), printing a line per finished pair."""
+    ``WORKER_ENV``), printing a line per finished pair: ``(rows, interrupted)``. On
+    Ctrl-C or SIGTERM the pending pairs are cancelled and the workers stopped (a pool
+    left to finish its queue ran on for 25 min after its parent was killed); the rows
+    finished so far are returned."""
     from lexsumo.batch.backends import worker_env
 
     rows: list[dict[str, Any]] = []
     ctx = multiprocessing.get_context("spawn")
-    with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, worker_env(), \
-            ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        futs = [pool.submit(run_pair, c, tmp) for c in todo]
-        for i, f in enumerate(futs):
+    old = signal.signal(signal.SIGTERM, _sigterm)
+    try:
+        with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, \
+                worker_env():
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
             try:
-                rows.append(f.result())
-                print(f"[{i + 1}/{len(todo)}] {_line(rows[-1])}", flush=True)
-            except Exception as exc:  # noqa: BLE001 - report and go on
-                c = todo[i]
-                print(f"[{i + 1}/{len(todo)}] {c['network']} dt={c['step']:g} ego {c['ego']}: "
-                      f"FAILED {type(exc).__name__}: {exc}", flush=True)
-    return rows
+                futs = [pool.submit(run_pair, c, tmp) for c in todo]
+                for i, f in enumerate(futs):
+                    try:
+                        rows.append(f.result())
+                        print(f"[{i + 1}/{len(todo)}] {_line(rows[-1])}", flush=True)
+                    except Exception as exc:  # noqa: BLE001 - report and go on
+                        c = todo[i]
+                        print(f"[{i + 1}/{len(todo)}] {c['network']} dt={c['step']:g} "
+                              f"ego {c['ego']}: FAILED {type(exc).__name__}: {exc}",
+                              flush=True)
+            except KeyboardInterrupt:
+                pool.shutdown(wait=False, cancel_futures=True)
+                for child in multiprocessing.active_children():
+                    child.terminate()
+                for child in multiprocessing.active_children():
+                    child.join(5.0)
+                return rows, True
+            pool.shutdown()
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    return rows, False
 
 
 def main(args: argparse.Namespace) -> int:
@@ -287,11 +312,17 @@ def main(args: argparse.Namespace) -> int:
                  getattr(args, "egos", None), getattr(args, "duration", None))
     print(f"bench cities: {len(todo)} run pairs (planner + sumo), 2 workers", flush=True)
     t0 = time.perf_counter()
-    rows = run_all(todo)
+    rows, interrupted = run_all(todo)
     summary = summarise(rows)
     print(_table(summary))
     print(f"wall {time.perf_counter() - t0:.0f} s")
     if getattr(args, "json", None):
-        Path(args.json).write_text(json.dumps({"rows": rows, "summary": summary},
+        Path(args.json).write_text(json.dumps({"rows": rows, "summary": summary,
+                                               "interrupted": interrupted},
                                               indent=2, default=str) + "\n")
+    if interrupted:
+        print(f"bench cities: interrupted after {len(rows)} of {len(todo)} run pairs"
+              + (f" (written to {args.json})" if getattr(args, "json", None) else ""),
+              file=sys.stderr)
+        return 130
     return 0

@@ -102,3 +102,61 @@ def test_standstill_recovery_drives_out_of_a_roundabout_exit(tmp_path):
     assert steps["center_slack"].iloc[-1] == 0.0  # released once driving centred again
     dt = row["step_length"]
     assert row["planner"]["recovery_s"] == pytest.approx((steps["center_slack"] > 0).sum() * dt)
+
+
+@pytest.mark.sumo
+def test_sigterm_stops_the_workers_and_keeps_the_finished_pairs(tmp_path):
+    # a pool left to finish its queue ran on for 25 min after its parent was killed
+    import json
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out, log = tmp_path / "rows.json", tmp_path / "log.txt"
+    with log.open("w") as fh:
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "lexsumo.cli.main", "bench", "cities", "--networks",
+             "square", "--steps", "1", "--egos", "3", "--duration", "10", "--json", str(out)],
+            stdout=fh, stderr=subprocess.STDOUT, env={**os.environ, "PYTHONWARNINGS": "ignore"})
+        deadline = time.monotonic() + 300
+        while "[1/3]" not in log.read_text() and time.monotonic() < deadline:
+            assert proc.poll() is None, log.read_text()
+            time.sleep(0.5)
+        children = _children(proc.pid)
+        assert children, "no worker processes"
+        proc.send_signal(signal.SIGTERM)
+        rc = proc.wait(60)
+    text = log.read_text()
+    assert rc == 130, text
+    assert "interrupted after" in text
+    data = json.loads(out.read_text())
+    assert data["interrupted"] and 1 <= len(data["rows"]) < 3
+    time.sleep(1.0)
+    assert not [c for c in children if os.path.exists(f"/proc/{c}")
+                and "multiprocessing" in _cmdline(c)], "workers left running"
+
+
+def _children(pid: int) -> list[int]:
+    """Pids whose parent is ``pid`` (Linux /proc)."""
+    import os
+
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as fh:
+                    if int(fh.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        out.append(int(d))
+            except (OSError, ValueError, IndexError):
+                pass
+    return out
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as fh:
+            return fh.read().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
