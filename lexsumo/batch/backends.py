@@ -52,7 +52,8 @@ def worker_env() -> Iterator[None]:
                 os.environ[k] = v
 
 
-def _terminate(pool: ProcessPoolExecutor) -> None:
+def terminate_pool(pool: ProcessPoolExecutor) -> None:
+    """Cancel ``pool``'s pending work and end its processes at once (no waiting)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
@@ -98,7 +99,7 @@ def iter_local(tasks: list[BatchTask], runs_dir: Path, workers: int,
                         except Exception as exc:  # e.g. an unpicklable result
                             yield record_failure(task, runs_dir, exc)
             except BaseException:
-                _terminate(pool)
+                terminate_pool(pool)
                 raise
             pool.shutdown(wait=True)
             for task in broken:  # its worker is gone: drop what it left half-written

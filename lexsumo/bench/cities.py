@@ -265,7 +265,7 @@ def run_all(todo: list[dict[str, Any]], workers: int = 2
     Ctrl-C or SIGTERM the pending pairs are cancelled and the workers stopped (a pool
     left to finish its queue ran on for 25 min after its parent was killed); the rows
     finished so far are returned."""
-    from lexsumo.batch.backends import worker_env
+    from lexsumo.batch.backends import terminate_pool, worker_env
 
     rows: list[dict[str, Any]] = []
     ctx = multiprocessing.get_context("spawn")
@@ -286,11 +286,7 @@ def run_all(todo: list[dict[str, Any]], workers: int = 2
                               f"ego {c['ego']}: FAILED {type(exc).__name__}: {exc}",
                               flush=True)
             except KeyboardInterrupt:
-                pool.shutdown(wait=False, cancel_futures=True)
-                for child in multiprocessing.active_children():
-                    child.terminate()
-                for child in multiprocessing.active_children():
-                    child.join(5.0)
+                terminate_pool(pool)
                 return rows, True
             pool.shutdown()
     finally:
