@@ -50,6 +50,7 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo.core.rulebook import RANK_TOL
 from lexsumo.driving.dynamics import VehicleParams, step_np
 from lexsumo.driving.interface import PlannerLike
 from lexsumo.driving.recovery import StandstillRecovery
@@ -308,7 +309,8 @@ class EgoController:
             viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
             t3 = time.perf_counter()
         self._since_plan = ex["since"]
-        self.recovery.update(t, st.v, ex["plan"].rank, viol.get("lane_centering", 0.0) <= 0.0)
+        self.recovery.update(t, st.v, ex["plan"].rank,
+                             viol.get("lane_centering", 0.0) <= RANK_TOL)
         new_st = ex["state"]
         self.link.command(new_st, ex["accel_cmd"])
         s_new, lat_new = self.route.project(np.array([new_st.x, new_st.y]))
