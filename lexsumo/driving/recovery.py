@@ -18,11 +18,11 @@ s (speed below ``STAND_SPEED`` m/s) with plans violating only the last rule, eac
 further ``STEP_AFTER`` s of standing adds ``SLACK_STEP`` m to the Scene's
 ``center_slack`` (up to ``SLACK_MAX``), which lane_centering adds to its tolerance; it
 drops back to 0 once the ego drives (faster than ``RELEASE_SPEED`` m/s) with the
-executed step centred again. Every rule above centering still decides, and the
-recorded violations are scored on the Scene without the slack. Only for rulebooks
-whose last rule is ``progress_rate`` and which have ``lane_centering`` (the traffic
-preset): the paper's ``progress`` is a distance, never 0, so "only the last rule
-violated" is no sign of a trap there.
+executed step centred again, or has driven so for ``RELEASE_AFTER`` s. Every rule
+above centering still decides, and the recorded violations are scored on the Scene
+without the slack. Only for rulebooks whose last rule is ``progress_rate`` and which
+have ``lane_centering`` (the traffic preset): the paper's ``progress`` is a distance,
+never 0, so "only the last rule violated" is no sign of a trap there.
 """
 
 from __future__ import annotations
@@ -42,6 +42,9 @@ SLACK_STEP = 0.25  # m per step
 SLACK_MAX = 0.5  # m: tolerance 0.5 + 0.5 m keeps a 1.8 m car's side 0.3 m past a 3.2 m
 # lane's marking at most
 RELEASE_SPEED = 1.0  # m/s, driving again
+RELEASE_AFTER = 2.0  # s of driving after which the slack drops even off the centre line
+# (the slack lets the ego drive up to 1 m off it, so "centred again" alone kept the slack
+# for 40-50 s of 60 in half of bench cities' runs after a wait at a light or in a queue)
 
 
 class StandstillRecovery:
@@ -53,6 +56,7 @@ class StandstillRecovery:
         self.last_rank = len(names) - 1
         self.slack = 0.0  # m
         self._stuck_since: float | None = None  # s, standing at the last rank since
+        self._driving_since: float | None = None  # s, faster than RELEASE_SPEED since
 
     def apply(self, scene: Scene) -> Scene:
         """``scene`` with the current slack (the same object at slack 0)."""
@@ -65,9 +69,14 @@ class StandstillRecovery:
         whether the executed step kept lane_centering's own tolerance."""
         if not self.enabled:
             return
-        if v > RELEASE_SPEED and centred:
-            self.slack, self._stuck_since = 0.0, None
-            return
+        if v > RELEASE_SPEED:
+            if self._driving_since is None:
+                self._driving_since = t
+            if centred or t - self._driving_since >= RELEASE_AFTER - 1e-9:
+                self.slack, self._stuck_since = 0.0, None
+                return
+        else:
+            self._driving_since = None
         if v >= STAND_SPEED or (self.slack == 0.0 and plan_rank != self.last_rank):
             self._stuck_since = None if self.slack == 0.0 else self._stuck_since
             return

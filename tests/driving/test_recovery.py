@@ -76,3 +76,17 @@ def test_apply_sets_the_scene_slack_and_returns_the_scene_itself_without() -> No
     check_scene(relaxed)
     with pytest.raises(ValueError, match=r"scene\.center_slack"):
         check_scene(scene._replace(center_slack=np.asarray(-0.1)))
+
+
+def test_slack_drops_after_driving_a_while_even_off_the_centre_line() -> None:
+    rec = StandstillRecovery(TRAFFIC_RULES)
+    _stand(rec, 0.0, 5.0)
+    for t in np.arange(5.5, 5.5 + R.RELEASE_AFTER - 0.25, 0.5):
+        rec.update(float(t), 3.0, LAST, False)
+        assert rec.slack == R.SLACK_MAX
+    rec.update(5.5 + R.RELEASE_AFTER, 3.0, LAST, False)
+    assert rec.slack == 0.0
+    rec.update(8.0, 0.5, LAST, False)  # slow again: the driving time starts over
+    _stand(rec, 8.5, 12.0)
+    rec.update(12.5, 3.0, LAST, False)
+    assert rec.slack == R.SLACK_MAX
