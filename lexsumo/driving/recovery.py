@@ -43,8 +43,7 @@ SLACK_MAX = 0.5  # m: tolerance 0.5 + 0.5 m keeps a 1.8 m car's side 0.3 m past 
 # lane's marking at most
 RELEASE_SPEED = 1.0  # m/s, driving again
 RELEASE_AFTER = 2.0  # s of driving after which the slack drops even off the centre line
-# (the slack lets the ego drive up to 1 m off it, so "centred again" alone kept the slack
-# for 40-50 s of 60 in half of bench cities' runs after a wait at a light or in a queue)
+# (the slack lets the ego drive up to 1 m off it: "centred again" alone might never come)
 
 
 class StandstillRecovery:
