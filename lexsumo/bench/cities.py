@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
-import signal
 import sys
 import tempfile
 import time
@@ -169,8 +168,7 @@ def metrics(run: dict[str, Any], dt: float, other: Any | None = None) -> dict[st
            "red_detail": [f"{c.tls}:{c.link}@{c.t:g}" for c in watch.red_crossings],
            "offroad_share": float((df["drivable_area"] > RANK_TOL).mean()) if len(df) else 0.0,
            "longest_stop_s": _longest(stopped, dt),
-           "recovery_s": float((df["center_slack"] > 0).sum() * dt)
-           if "center_slack" in df else 0.0,
+           "recovery_s": float((res.get("summary") or {}).get("recovery_s", 0.0)),
            "ranks": {int(k): int(v) for k, v in df["rank"].value_counts().sort_index().items()},
            "wall_s": round(run["wall_s"], 1)}
     if other is not None:
@@ -254,10 +252,6 @@ def _table(summary: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def _sigterm(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
-
-
 def run_all(todo: list[dict[str, Any]], workers: int = 2
             ) -> tuple[list[dict[str, Any]], bool]:
     """Run the pairs in ``workers`` processes (single-threaded, as batch workers:
@@ -265,32 +259,27 @@ def run_all(todo: list[dict[str, Any]], workers: int = 2
     Ctrl-C or SIGTERM the pending pairs are cancelled and the workers stopped (a pool
     left to finish its queue ran on for 25 min after its parent was killed); the rows
     finished so far are returned."""
-    from lexsumo.batch.backends import terminate_pool, worker_env
+    from lexsumo.batch.backends import sigterm_as_interrupt, terminate_pool, worker_env
 
     rows: list[dict[str, Any]] = []
     ctx = multiprocessing.get_context("spawn")
-    old = signal.signal(signal.SIGTERM, _sigterm)
-    try:
-        with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, \
-                worker_env():
-            pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
-            try:
-                futs = [pool.submit(run_pair, c, tmp) for c in todo]
-                for i, f in enumerate(futs):
-                    try:
-                        rows.append(f.result())
-                        print(f"[{i + 1}/{len(todo)}] {_line(rows[-1])}", flush=True)
-                    except Exception as exc:  # noqa: BLE001 - report and go on
-                        c = todo[i]
-                        print(f"[{i + 1}/{len(todo)}] {c['network']} dt={c['step']:g} "
-                              f"ego {c['ego']}: FAILED {type(exc).__name__}: {exc}",
-                              flush=True)
-            except KeyboardInterrupt:
-                terminate_pool(pool)
-                return rows, True
-            pool.shutdown()
-    finally:
-        signal.signal(signal.SIGTERM, old)
+    with tempfile.TemporaryDirectory(prefix="lexsumo-bench-cities-") as tmp, worker_env(), \
+            sigterm_as_interrupt():
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+        try:
+            futs = [pool.submit(run_pair, c, tmp) for c in todo]
+            for i, f in enumerate(futs):
+                try:
+                    rows.append(f.result())
+                    print(f"[{i + 1}/{len(todo)}] {_line(rows[-1])}", flush=True)
+                except Exception as exc:  # noqa: BLE001 - report and go on
+                    c = todo[i]
+                    print(f"[{i + 1}/{len(todo)}] {c['network']} dt={c['step']:g} "
+                          f"ego {c['ego']}: FAILED {type(exc).__name__}: {exc}", flush=True)
+        except KeyboardInterrupt:
+            terminate_pool(pool)
+            return rows, True
+        pool.shutdown()
     return rows, False
 
 

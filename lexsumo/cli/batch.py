@@ -14,7 +14,6 @@ Exit status: 0 when every run is ok, 1 when some run failed (recorded in its run
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 from typing import Any
 
@@ -59,10 +58,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=batch_command)
 
 
-def _sigterm(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
-
-
 def _cluster(nodes: int | None) -> Any:
     """A LocalCluster of ``nodes`` nodes (its address), or a context yielding None."""
     import contextlib
@@ -91,15 +86,13 @@ def batch_command(args: argparse.Namespace) -> int:
 
     check_out_dir(args.out)
     spec = load_spec(args.spec, allow_runner=args.allow_runner)
-    old = signal.signal(signal.SIGTERM, _sigterm)
-    try:
-        with _cluster(args.local_nodes) as address:
-            res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
-                            address=address or args.address, resume=args.resume,
-                            runner=args.runner, progress=not args.no_progress,
-                            retry_failed=args.retry_failed, isolate=not args.reuse_workers)
-    finally:
-        signal.signal(signal.SIGTERM, old)
+    from lexsumo.batch.backends import sigterm_as_interrupt
+
+    with sigterm_as_interrupt(), _cluster(args.local_nodes) as address:
+        res = run_batch(spec, args.out, workers=args.workers, backend=args.backend,
+                        address=address or args.address, resume=args.resume,
+                        runner=args.runner, progress=not args.no_progress,
+                        retry_failed=args.retry_failed, isolate=not args.reuse_workers)
     print(res.summary())
     sys.stdout.flush()
     return 1 if res.failed else 0

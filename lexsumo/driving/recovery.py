@@ -77,7 +77,8 @@ class StandstillRecovery:
         else:
             self._driving_since = None
         if v >= STAND_SPEED or (self.slack == 0.0 and plan_rank != self.last_rank):
-            self._stuck_since = None if self.slack == 0.0 else self._stuck_since
+            if self.slack == 0.0:  # not stuck: the timer starts over (kept while recovering)
+                self._stuck_since = None
             return
         if self._stuck_since is None:
             self._stuck_since = t

@@ -300,6 +300,7 @@ class EgoController:
         t2 = time.perf_counter()
         viol = self.planner.evaluate_motion(per.scene, ex["motion"], ex["sample_dt"])
         t3 = time.perf_counter()
+        # (not while recovering: the plan's rank is on the widened rule, viol's on the plain)
         if (self.substeps == 1 and not ex["planned"] and scene is per.scene
                 and self._surprised(viol)):
             # event-triggered re-plan: executing the stored plan would now violate a rule
