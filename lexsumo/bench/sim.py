@@ -91,7 +91,9 @@ def main(args: argparse.Namespace) -> int:
               f"steps of 0.1 s from {o['begin']:g} s, median of {o['reps']}): plain libsumo "
               f"{o['plain_ms']:.2f} (step {o['plain_sumo_ms']:.2f}) vs lexsumo --method sumo "
               f"{o['lexsumo_ms']:.2f} (step {o['lexsumo_sumo_ms']:.2f}) ms/step, ratio "
-              f"{o['ratio']:.2f} (target <= 1.3)", flush=True)
+              f"{o['ratio']:.2f}; with a second process {o['lexsumo_2p_ms']:.2f} (step "
+              f"{o['lexsumo_2p_sumo_ms']:.2f}), ratio {o['ratio_2p']:.2f} (target <= 1.3)",
+              flush=True)
     if getattr(args, "json", None):
         Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
     return 0

@@ -26,7 +26,8 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
                  overrides: dict[str, Any] | None = None, quiet: bool = True,
                  progress: bool = False, gui: bool = False, replan_every: int | None = None,
                  hook: Any = None, planner: Any = None, fcd: str = "ego",
-                 gui_delay_ms: float | None = None) -> dict[str, Any]:
+                 gui_delay_ms: float | None = None, observe_process: bool | None = False
+                 ) -> dict[str, Any]:
     """Run one scenario (a TOML path or a loaded Scenario); returns the run.json content.
 
     ``method``: a planner method or ``"sumo"`` (SUMO drives; rules evaluated).
@@ -38,7 +39,9 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
     ``hook(t, sumo_module)``: called after each SUMO step (tests use it to inject faults).
     ``planner``: a prebuilt planner instead of one from the scenario's ``[planner]``.
     ``fcd``: ``"ego"`` (default, the ego only), ``"all"`` or ``"none"``;
-    ``gui_delay_ms``: sumo-gui delay per step (with ``gui``).
+    ``gui_delay_ms``: sumo-gui delay per step (with ``gui``); ``observe_process``: with
+    ``method="sumo"``, perception and rules in a second process (same records, faster on
+    long runs); None: when it pays off (``lexsumo.run.loop.second_process_pays``).
     """
     from lexsumo.run.overrides import apply_overrides
     from lexsumo.run.scenario import load_scenario
@@ -49,7 +52,7 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
     spec = spec_from_scenario(scn, method, seed)
     return closed_loop(spec, out_dir=out_dir, quiet=quiet, progress=progress, gui=gui,
                        replan_every=replan_every, hook=hook, planner=planner, fcd=fcd,
-                       gui_delay_ms=gui_delay_ms)
+                       gui_delay_ms=gui_delay_ms, observe_process=observe_process)
 
 
 def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0,
@@ -60,16 +63,18 @@ def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0
                 gui: bool = False, replan_every: int | None = None, hook: Any = None,
                 planner_obj: Any = None, sumo_args: list[str] | None = None,
                 overrides: dict[str, Any] | None = None, fcd: str = "ego",
-                gui_delay_ms: float | None = None) -> dict[str, Any]:
+                gui_delay_ms: float | None = None, observe_process: bool | None = False
+                ) -> dict[str, Any]:
     """Take over ``ego`` (an id or ``"auto"``) in an existing SUMO configuration.
 
     ``planner``: the planner settings (a ``[planner]``-style dict or a PlannerConfig);
     ``planner_obj``: a prebuilt planner instead. ``sumo_args``: more SUMO options
     (outputs resolved inside ``out_dir``); ``overrides``: ``--set`` keys
     (``lexsumo.run.spec.SUMOCFG_SET_KEYS``). ``seed`` None keeps the configuration's.
+    ``observe_process``: as :func:`run_scenario`'s.
     """
     spec = spec_from_sumocfg(cfg, ego, begin, duration, method, seed, planner, radius,
                              sumo_args, overrides)
     return closed_loop(spec, out_dir=out_dir, quiet=quiet, progress=progress, gui=gui,
                        replan_every=replan_every, hook=hook, planner=planner_obj, fcd=fcd,
-                       gui_delay_ms=gui_delay_ms)
+                       gui_delay_ms=gui_delay_ms, observe_process=observe_process)

@@ -62,6 +62,7 @@ from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.gui import GuiView
 from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry, load_network
+from lexsumo.sumo.observe_process import RemoteObserver
 from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perception
@@ -100,6 +101,8 @@ class EgoController:
         respect_signals: a red light ahead becomes a standing obstacle at its stop line.
         gui_delay_ms: sumo-gui only: ms of wall time per SUMO step (``gui.setDelay`` where
             the module has it, else the controller sleeps; None: sumo-gui's own delay).
+        observe_process: with ``method="sumo"`` and lexsumo's Planner: perception and
+            rules in a second process (:mod:`lexsumo.sumo.observe_process`).
     """
 
     def __init__(
@@ -120,6 +123,7 @@ class EgoController:
         vclass: str | None = None,
         respect_signals: bool = True,
         gui_delay_ms: float | None = None,
+        observe_process: bool = False,
     ) -> None:
         if sumo_module is None:
             import libsumo as sumo_module
@@ -149,6 +153,7 @@ class EgoController:
             if network is None:
                 raise ValueError("network: not given and SUMO's net-file option is unknown")
         self.net: NetworkGeometry = load_network(network)
+        self.network = str(network)
         self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
         self.dt = float(sumo_module.simulation.getDeltaT())
         self.plan_dt = float(self.planner.config.dt)
@@ -171,14 +176,11 @@ class EgoController:
         self._extender = RouteExtender(sumo_module, self.net, ego_id, vclass or "")
         self._since_plan = 0
         self.gui = GuiView(sumo_module, ego_id, gui_delay_ms)
+        self.remote = RemoteObserver.start(self) if observe_process and self.observe else None
 
-    @property
-    def vclass(self) -> str:
-        """The ego's SUMO vehicle class ("" before takeover)."""
-        return self.link.vclass
-
-    length = property(lambda self: self.link.length, doc="m, the ego's length (its vType's)")
-    width = property(lambda self: self.link.width, doc="m, the ego's width (its vType's)")
+    vclass = property(lambda self: self.link.vclass, doc="the ego's SUMO vehicle class")
+    length = property(lambda self: self.link.length, doc="m, the ego's length (vType)")
+    width = property(lambda self: self.link.width, doc="m, the ego's width (vType)")
 
     # ---------------------------------------------------------------- takeover
     def _takeover(self, t: float) -> None:
@@ -208,7 +210,10 @@ class EgoController:
         if not self.observe and "route_lane" in self.rule_names:  # speed-gain lane choice
             self.perception.lane_choice = SpeedGain(self.net)
         self.perception.subscribe()
-        self._compile(t)
+        if self.remote is None:
+            self._compile(t)
+        else:  # the worker perceives and compiles (compile_s)
+            self.remote.takeover(t)
         if not self.observe:
             self.link.take_control()
         self.gui.takeover()
@@ -250,6 +255,8 @@ class EgoController:
         assert self.perception is not None
         self.perception.route = self.route
         self.perception.route_changed()
+        if self.remote is not None:
+            self.remote.route_changed()
 
     # -------------------------------------------------------------------- step
     def step(self) -> StepRecord | None:
@@ -270,7 +277,9 @@ class EgoController:
                 return None
         self.link.check_faults(self.observe)
         try:
-            return self._observe_step(t) if self.observe else self._control_step(t)
+            if not self.observe:
+                return self._control_step(t)
+            return observe_step(self, t) if self.remote is None else self.remote.step(t)
         except EgoFault:
             raise
         except Exception as exc:
@@ -382,14 +391,12 @@ class EgoController:
         """The executed step violates a rule ranked above the stored plan's rank."""
         return int(self.planner.rank(viol)) < int(self._plan.rank)
 
-    def _observe_step(self, t: float) -> StepRecord | None:
-        return observe_step(self, t)
-
     def close(self, flush: bool = True) -> None:
-        """Drop this controller's subscriptions and, with ``flush``, run one more SUMO step
-        if a commanded pose is still pending. Call it before closing libsumo: libsumo
-        1.28 keeps a pending ``moveToXY`` across ``close`` and the next simulation in the
-        process then crashes (segfault) once another vehicle exists."""
+        """Drop the subscriptions, stop the observe worker; ``flush``: one more SUMO step if
+        a commanded pose is pending (call before closing libsumo: libsumo 1.28 keeps it
+        across ``close``, and the next simulation in the process segfaults)."""
         self._observer.batch.flush()  # the observed steps' rules (sumo method)
+        if self.remote is not None:
+            self.remote.close()
         self.link.release(self.radius, self.active, flush)
         self.finished = True

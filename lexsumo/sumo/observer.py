@@ -165,25 +165,34 @@ def observe_step(ctrl: Any, t: float) -> StepRecord | None:
     """One observed SUMO step of ``ctrl`` (an ``EgoController`` with ``method="sumo"``):
     the record of the step that ended at ``t`` s (None at the first), the new sample."""
     assert ctrl.perception is not None and ctrl.route is not None
-    obs_ = ctrl._observer
     st = ctrl.link.pose()
-    obs = None if st is None else obs_.step_to(t, st)
-    rec = None
-    if obs is not None:
-        s = obs.start
-        rec = ctrl._record(s.t, s.state, obs.accel, obs.steer, -1, s.per, s.collision,
-                           s.collision, None, timing=StepTiming(perceive_ms=s.perceive_ms),
-                           cls=DeferredRecord)
-        obs_.batch.add(rec, s.per.scene, obs.motion, obs.dt)
     if st is None:
         ctrl.finished, ctrl.end_reason = True, "arrived"
-        return rec
-    coll = ctrl.link.collided()
-    t0 = time.perf_counter()
-    per = ctrl.perception.perceive(st, t)
-    coll = coll or footprints_overlap(st, ctrl.length, ctrl.width, per.agents)
-    obs_.prev = Sample(t, st, per, coll, (time.perf_counter() - t0) * 1e3)
+        return None
+    rec = observe_pose(ctrl._observer, ctrl.perception, ctrl._record, t, st,
+                       ctrl.link.collided(), (ctrl.length, ctrl.width))
     ctrl.state = st
     ctrl._update_jaywalkers(t, np.array([st.x, st.y]))
     ctrl._maybe_extend()
+    return rec
+
+
+def observe_pose(observer: Observer, perception: Any, record: Any, t: float, st: EgoState,
+                 sumo_collision: bool, size: tuple[float, float]) -> StepRecord | None:
+    """The perception half of an observed step (also run in another process,
+    :mod:`lexsumo.sumo.observe_process`): the record of the step that ended at SUMO's
+    pose ``st`` at ``t`` s (None at the first; ``record``: the controller's
+    :func:`make_record` for its rules and size) and the new sample around ``st``."""
+    obs = observer.step_to(t, st)
+    rec = None
+    if obs is not None:
+        s = obs.start
+        rec = record(s.t, s.state, obs.accel, obs.steer, -1, s.per, s.collision,
+                     s.collision, None, timing=StepTiming(perceive_ms=s.perceive_ms),
+                     cls=DeferredRecord)
+        observer.batch.add(rec, s.per.scene, obs.motion, obs.dt)
+    t0 = time.perf_counter()
+    per = perception.perceive(st, t)
+    coll = sumo_collision or footprints_overlap(st, *size, per.agents)
+    observer.prev = Sample(t, st, per, coll, (time.perf_counter() - t0) * 1e3)
     return rec

@@ -5,7 +5,10 @@ talks to SUMO. Both loops make the same subscriptions (the ego's variables and t
 vehicle / person context within the radius, :func:`subscription_vars`), read them every
 step and count the vehicles in the network (``vehicle.getIDCount``) every step. The
 lexsumo loop's time includes every observed step's row (``StepRecord.row()``, its rules
-evaluated in batches, the last partial batch included).
+evaluated in batches, the last partial batch included). lexsumo runs twice: in one
+process and with ``observe_process=True`` (perception and rules in a second process,
+:mod:`lexsumo.sumo.observe_process`; its records are waited for inside the timing;
+``cpu_ms_per_step`` is the main process's CPU only).
 """
 
 from __future__ import annotations
@@ -74,9 +77,13 @@ def _subscribe_plain(sumo: Any, ego: str) -> None:
     sumo.vehicle.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, RADIUS, pv)
 
 
-def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dict[str, Any]:
+MODES = ("plain", "lexsumo", "lexsumo-2p")  # plain libsumo; lexsumo in 1 / 2 processes
+
+
+def window(case: OverheadCase, mode: str, tmp: Path, steps: int) -> dict[str, Any]:
     """One loop of ``steps`` SUMO steps from ``case.begin``: plain libsumo reading the
-    subscriptions, or ``EgoController(method="sumo")`` on the same ego. ``ms_per_step``
+    subscriptions, or ``EgoController(method="sumo")`` on the same ego (``mode`` one of
+    ``MODES``). ``ms_per_step``
     (whole loop, wall), ``cpu_ms_per_step`` (the process's CPU time: less sensitive to
     other loads on a shared machine), ``sumo_ms`` (``simulationStep`` alone), vehicles
     mean / min."""
@@ -85,11 +92,12 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
         while sumo.simulation.getTime() < case.begin - 1e-9:
             sumo.simulationStep()
         ego, ctrl = _pick_ego(sumo), None
-        if lexsumo_sumo:
+        if mode != "plain":
             from lexsumo.sumo.controller import EgoController
 
             ctrl = EgoController(ego, None, sumo_module=sumo, method="sumo",
-                                 extend_route=True, radius=RADIUS)
+                                 extend_route=True, radius=RADIUS,
+                                 observe_process=mode == "lexsumo-2p")
             ctrl.step()  # takeover (network parse, subscriptions, compile): not timed
         else:
             _subscribe_plain(sumo, ego)
@@ -123,25 +131,29 @@ def window(case: OverheadCase, lexsumo_sumo: bool, tmp: Path, steps: int) -> dic
 
 def compare(case: OverheadCase, tmp: Path, reps: int = 3, quick: bool = False
             ) -> dict[str, Any]:
-    """``reps`` interleaved pairs (plain, lexsumo) of :func:`window`: medians."""
+    """``reps`` interleaved rounds (plain, lexsumo, lexsumo-2p) of :func:`window`:
+    medians; ``ratio`` / ``ratio_2p`` = lexsumo in one / two processes over plain."""
     steps = int(round((case.duration_quick if quick else case.duration) / STEP))
-    runs: dict[bool, list[dict]] = {False: [], True: []}
+    runs: dict[str, list[dict]] = {m: [] for m in MODES}
     for i in range(reps):
-        for lex in (False, True):
-            runs[lex].append(window(case, lex, tmp / f"{i}-{int(lex)}", steps))
+        for m in MODES:
+            runs[m].append(window(case, m, tmp / f"{i}-{m}", steps))
 
-    def med(lex: bool, key: str) -> float:
-        return statistics.median(r[key] for r in runs[lex])
+    def med(m: str, key: str) -> float:
+        return statistics.median(r[key] for r in runs[m])
 
-    plain, lex = med(False, "ms_per_step"), med(True, "ms_per_step")
-    plain_cpu, lex_cpu = med(False, "cpu_ms_per_step"), med(True, "cpu_ms_per_step")
-    return {"case": case.label, "config": case.cfg, "scale": case.scale, "begin": case.begin,
-            "steps": steps, "reps": reps, "ego": runs[True][0]["ego"],
-            "vehicles_mean": runs[True][0]["vehicles_mean"],
-            "vehicles_min": runs[True][0]["vehicles_min"],
-            "plain_ms": plain, "lexsumo_ms": lex, "ratio": lex / max(plain, 1e-9),
-            "plain_sumo_ms": med(False, "sumo_ms"), "lexsumo_sumo_ms": med(True, "sumo_ms"),
-            "plain_cpu_ms": plain_cpu, "lexsumo_cpu_ms": lex_cpu,
-            "cpu_ratio": lex_cpu / max(plain_cpu, 1e-9),
-            "all_ratios": [b["ms_per_step"] / max(a["ms_per_step"], 1e-9)
-                           for a, b in zip(runs[False], runs[True], strict=True)]}
+    plain, plain_cpu = med("plain", "ms_per_step"), med("plain", "cpu_ms_per_step")
+    out = {"case": case.label, "config": case.cfg, "scale": case.scale, "begin": case.begin,
+           "steps": steps, "reps": reps, "ego": runs["lexsumo"][0]["ego"],
+           "vehicles_mean": runs["lexsumo"][0]["vehicles_mean"],
+           "vehicles_min": runs["lexsumo"][0]["vehicles_min"],
+           "plain_ms": plain, "plain_sumo_ms": med("plain", "sumo_ms"),
+           "plain_cpu_ms": plain_cpu}
+    for m, sfx in (("lexsumo", ""), ("lexsumo-2p", "_2p")):
+        ms, cpu = med(m, "ms_per_step"), med(m, "cpu_ms_per_step")
+        out |= {f"lexsumo{sfx}_ms": ms, f"ratio{sfx}": ms / max(plain, 1e-9),
+                f"lexsumo{sfx}_sumo_ms": med(m, "sumo_ms"), f"lexsumo{sfx}_cpu_ms": cpu,
+                f"cpu_ratio{sfx}": cpu / max(plain_cpu, 1e-9),
+                f"all_ratios{sfx}": [b["ms_per_step"] / max(a["ms_per_step"], 1e-9)
+                                     for a, b in zip(runs["plain"], runs[m], strict=True)]}
+    return out
