@@ -2,11 +2,10 @@
 
 Usage in the user's own loop (libsumo or traci): docs/PLUGIN.md. ``step()`` must be
 called once after every ``simulationStep()``. At time ``t`` it perceives the SUMO state
-(Scene in the ego's local frame), plans, integrates the plan's inputs over one SUMO
-step with lexsumo's bicycle model and commands the pose for ``t + dt`` with
-``vehicle.moveToXY`` (applied by SUMO during the next step), plus the speed so that
-followers react. The ego's continuous state is lexsumo's; SUMO's read-back (which SUMO
-recomputes from the jump and clips) is never used.
+(Scene in the ego's local frame), plans, integrates the plan's inputs over one SUMO step
+with lexsumo's bicycle model and commands the pose for ``t + dt`` (``vehicle.moveToXY``,
+applied in the next step) and the speed so that followers react. The ego's continuous
+state is lexsumo's; SUMO's read-back (recomputed from the jump and clipped) is not used.
 
 Schedule (SUMO step ``dt``, planner step ``planner.dt``, independent):
 
@@ -20,9 +19,8 @@ Schedule (SUMO step ``dt``, planner step ``planner.dt``, independent):
   with the agents advanced by their constant-velocity prediction
   (:func:`lexsumo.sumo.convert.rebase_scene`) and its inputs are integrated in sequence;
   one pose is written per SUMO step; the rules are scored on the motion sampled every
-  ``<= EVAL_DT`` s over the whole SUMO step.
-
-A step that is neither a multiple nor a divisor of ``planner.dt`` warns once.
+  ``<= EVAL_DT`` s over the whole SUMO step. (A step that is neither a multiple nor a
+  divisor of ``planner.dt`` warns once.)
 
 The ego's class and size come from its SUMO vType (read at takeover,
 :class:`lexsumo.sumo.egolink.VType`); a planner given as a config is built at takeover
@@ -152,8 +150,8 @@ class EgoController:
             network = resolve_option_path(sumo_module, "net-file")
             if network is None:
                 raise ValueError("network: not given and SUMO's net-file option is unknown")
+        self.network = str(network)  # the .net.xml's path (the observe worker loads it)
         self.net: NetworkGeometry = load_network(network)
-        self.network = str(network)
         self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
         self.dt = float(sumo_module.simulation.getDeltaT())
         self.plan_dt = float(self.planner.config.dt)
@@ -212,8 +210,8 @@ class EgoController:
         self.perception.subscribe()
         if self.remote is None:
             self._compile(t)
-        else:  # the worker perceives and compiles (compile_s)
-            self.remote.takeover(t)
+        else:
+            self.remote.takeover(t)  # the worker perceives and compiles: compile_s
         if not self.observe:
             self.link.take_control()
         self.gui.takeover()

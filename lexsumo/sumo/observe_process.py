@@ -5,10 +5,10 @@ footprint check, the rules and the records of an observed step need not be done 
 SUMO's next step. ``EgoController(observe_process=True)`` keeps in its own process only
 SUMO's steps and reads (the ego's pose, SUMO's collisions and faults, the route upkeep,
 scripted pedestrians, and one :class:`lexsumo.sumo.snapshot.SnapshotReader` read per
-step) and sends each step to a worker process (:func:`_serve`), which runs the same
-:func:`lexsumo.sumo.observer.observe_pose` on a :class:`lexsumo.sumo.snapshot.ReplaySumo`
-of that step. libsumo holds the GIL through ``simulationStep``, so a thread could not
-overlap it; the worker runs on another core, and its memory traffic stays out of SUMO's.
+step) and sends each step to a worker process (:mod:`lexsumo.sumo.observe_worker`),
+which runs the same :func:`lexsumo.sumo.observer.observe_pose` on a
+:class:`lexsumo.sumo.snapshot.ReplaySumo` of that step. libsumo holds the GIL through
+``simulationStep``, so a thread could not overlap it; the worker runs on another core.
 
 The records are the same as in one process (``tests/sumo/test_observe_process.py``
 compares steps.parquet). ``step()`` returns a :class:`RemoteRecord` at once; reading
@@ -28,9 +28,7 @@ so neither side blocks on a full pipe while the other sends):
 
 from __future__ import annotations
 
-import dataclasses
 import os
-import pickle
 import socket
 import subprocess
 import sys
@@ -182,7 +180,7 @@ class ObserveProcess:
         ours, theirs = socket.socketpair()
         env = {**os.environ, **WORKER_ENV}
         self._proc = subprocess.Popen(
-            [sys.executable, "-m", "lexsumo.sumo.observe_process", str(theirs.fileno())],
+            [sys.executable, "-m", "lexsumo.sumo.observe_worker", str(theirs.fileno())],
             pass_fds=(theirs.fileno(),), env=env, stdin=subprocess.DEVNULL)
         theirs.close()
         self._conn = Connection(ours.detach())
@@ -282,125 +280,3 @@ class ObserveProcess:
             self._open = False
             raise RuntimeError(f"the observe worker process died "
                                f"(exit code {self._proc.poll()})") from exc
-
-
-def _plain(rec: Any) -> StepRecord:
-    """A scored :class:`lexsumo.sumo.observer.DeferredRecord` as a plain StepRecord."""
-    return StepRecord(**{f.name: getattr(rec, f.name) for f in dataclasses.fields(StepRecord)})
-
-
-def _picklable(exc: BaseException) -> BaseException:
-    try:
-        pickle.dumps(exc)
-        return exc
-    except Exception:  # noqa: BLE001
-        return RuntimeError(f"{type(exc).__name__}: {exc}")
-
-
-class _Worker:
-    """The worker's state: the Perception on a ReplaySumo, the rules, the Observer."""
-
-    def __init__(self, setup: dict[str, Any], snapshot: dict[str, Any]) -> None:
-        from lexsumo.driving.scene import EgoState
-        from lexsumo.sumo.egolink import make_planner
-        from lexsumo.sumo.network import load_network
-        from lexsumo.sumo.observer import Observer, make_record
-        from lexsumo.sumo.perceive import Perception
-        from lexsumo.sumo.route import RoutePath
-        from lexsumo.sumo.snapshot import ReplaySumo
-
-        t0 = time.perf_counter()
-        self.net = load_network(setup["network"])
-        self.sumo = ReplaySumo(setup["constants"], setup["ego_id"])
-        self.sumo.load(snapshot)
-        self.route = RoutePath(self.net, *setup["route"][:3], last_s=setup["route"][3])
-        self.size = setup["size"]
-        per = self.perception = Perception(self.sumo, self.net, setup["ego_id"], self.route,
-                                           setup["radius"], setup["vclass"], self.size,
-                                           setup["horizon"])
-        per.stop_walls, per.areas = setup["stop_walls"], setup["areas"]
-        self.planner = make_planner(setup["planner"])
-        self.observer = Observer(self.planner, setup["params"])
-        rules = tuple(self.planner.rule_names)
-        size = self.size
-        self.record = lambda *a, **kw: make_record(rules, *a, size=size, **kw)
-        self._route_cls, self._state_cls = RoutePath, EgoState
-        # the controller's _compile, on the same Scene
-        st = EgoState(*setup["state"])
-        scene = per.perceive(st, setup["t"]).scene
-        motion = np.zeros((2, 4))
-        motion[:, 3] = st.v
-        self.planner.evaluate_motion(scene, motion, setup["dt"])
-        if hasattr(self.planner, "evaluate_motions"):
-            self.planner.evaluate_motions([scene], motion[None], [setup["dt"]])
-        self.compile_s = time.perf_counter() - t0
-        self.pending: list[Any] = []
-
-    def step(self, t: float, pose: tuple, collided: bool, snapshot: dict[str, Any],
-             route: tuple | None) -> None:
-        from lexsumo.sumo.observer import observe_pose
-
-        self.sumo.load(snapshot)
-        if route is not None:
-            self.route = self._route_cls(self.net, *route[:3], last_s=route[3])
-            self.perception.route = self.route
-            self.perception.route_changed()
-        rec = observe_pose(self.observer, self.perception, self.record, t,
-                           self._state_cls(*pose), collided, self.size)
-        if rec is not None:
-            self.pending.append(rec)
-
-    def records(self, need: int) -> list[StepRecord]:
-        """The scored records not returned yet; the open batch is scored first if the
-        ``need``-th of them (0-based) is not scored yet."""
-        scored = [r for r in self.pending if object.__getattribute__(r, "_batch") is None]
-        if need >= len(scored):
-            self.observer.batch.flush()
-            scored = self.pending
-        out = [_plain(r) for r in scored]
-        self.pending = self.pending[len(scored):]
-        return out
-
-
-def _serve(conn: Any) -> None:
-    """The worker process: serve one controller's messages until ``close``."""
-    import lexsumo.driving.planner  # noqa: F401 - imported while SUMO runs to the takeover
-    import lexsumo.sumo.perceive  # noqa: F401
-
-    worker: _Worker | None = None
-    error: BaseException | None = None
-    while True:
-        try:
-            msg = conn.recv()
-        except EOFError:
-            return
-        kind = msg[0]
-        if kind == "steps":
-            for step in msg[1] if error is None and worker is not None else ():
-                try:
-                    worker.step(*step)
-                except BaseException as exc:  # noqa: BLE001 - reported at the next sync
-                    error = _picklable(exc)
-                    break
-            continue
-        if kind == "init":
-            try:
-                worker = _Worker(*msg[1:])
-                conn.send(("ready", (worker.compile_s, worker.route._last_s)))
-            except BaseException as exc:  # noqa: BLE001
-                conn.send(("error", _picklable(exc)))
-                return
-            continue
-        if error is None and worker is not None:
-            try:
-                conn.send(("records", (worker.records(msg[1]), worker.route._last_s)))
-            except BaseException as exc:  # noqa: BLE001
-                error = _picklable(exc)
-        if error is not None:
-            conn.send(("error", error))
-        if kind == "close" or error is not None:
-            return
-
-
-if __name__ == "__main__":
-    _serve(Connection(int(sys.argv[1])))
