@@ -206,10 +206,10 @@ class EgoLink:
     def pose(self) -> EgoState | None:
         """SUMO's pose of the ego (centre, yaw, speed), None once it has left."""
         try:
-            gone = not self.sumo.vehicle.getSubscriptionResults(self.ego_id)
+            r = self.sumo.vehicle.getSubscriptionResults(self.ego_id)
         except Exception:  # noqa: BLE001 - arrived: unknown id
-            gone = True
-        return None if gone else self._pose(self._results())
+            r = None
+        return self._pose(r) if r else None
 
     def command(self, st: EgoState, accel: float) -> None:
         """Command the pose ``st`` (centre) for the next step, and its speed so that

@@ -56,36 +56,38 @@ class SnapshotReader:
     def __init__(self, sumo: Any, ego_id: str) -> None:
         self.sumo, self.ego_id = sumo, ego_id
         self._tls: list[str] = []  # every light the ego has had ahead (Perception's memory)
-        self._sent: set[tuple[str, str]] = set()  # static reads already shipped
+        self._sent: set[tuple[str, str]] = set()  # internal lanes' static reads shipped
 
     def read(self) -> dict[str, Any]:
         """This step's reads: ``{"ego": {call: result}, "tls": {id: state},
         "static": {(call, id): result}}`` (static: only those not shipped before)."""
-        v, sumo = self.sumo.vehicle, self.sumo
-        ego = {name: _call(getattr(v, name), self.ego_id) for name in EGO_CALLS}
+        v, sumo, ego_id = self.sumo.vehicle, self.sumo, self.ego_id
+        ego: dict[str, Any] = {}
+        for name in EGO_CALLS:
+            try:
+                ego[name] = getattr(v, name)(ego_id)
+            except Exception as exc:  # noqa: BLE001 - replayed as the same failure
+                ego[name] = _Raised(f"{type(exc).__name__}: {exc}")
         static: dict[tuple[str, str], Any] = {}
-
-        def once(call: str, key: str, fn: Any) -> None:
-            if (call, key) not in self._sent:
-                self._sent.add((call, key))
-                static[(call, key)] = _call(fn, key)
-
-        tls = ego["getNextTLS"]
-        for row in [] if isinstance(tls, _Raised) else tls:
-            if row[0] not in self._tls:
-                self._tls.append(row[0])
-        for tid in self._tls:
-            once("trafficlight.getControlledLinks", tid, sumo.trafficlight.getControlledLinks)
-        links = ego["getNextLinks"]
-        for lk in [] if isinstance(links, _Raised) else links[:2]:
-            if lk[4]:
-                once("lane.getInternalFoes", lk[4], sumo.lane.getInternalFoes)
-        cur = ego["getLaneID"]
-        if isinstance(cur, str) and cur.startswith(":"):
-            once("lane.getLinks", cur, sumo.lane.getLinks)
-        states = {tid: _call(sumo.trafficlight.getRedYellowGreenState, tid)
-                  for tid in self._tls}
-        return {"ego": ego, "tls": states, "static": static}
+        tls, links, cur = ego["getNextTLS"], ego["getNextLinks"], ego["getLaneID"]
+        if tls and not isinstance(tls, _Raised):
+            for row in tls:
+                if row[0] not in self._tls:
+                    self._tls.append(row[0])
+                    static[("trafficlight.getControlledLinks", row[0])] = _call(
+                        sumo.trafficlight.getControlledLinks, row[0])
+        if links and not isinstance(links, _Raised):
+            for lk in links[:2]:
+                if lk[4] and ("lane.getInternalFoes", lk[4]) not in self._sent:
+                    self._sent.add(("lane.getInternalFoes", lk[4]))
+                    static[("lane.getInternalFoes", lk[4])] = _call(sumo.lane.getInternalFoes,
+                                                                    lk[4])
+        if isinstance(cur, str) and cur[:1] == ":" and ("lane.getLinks", cur) not in self._sent:
+            self._sent.add(("lane.getLinks", cur))
+            static[("lane.getLinks", cur)] = _call(sumo.lane.getLinks, cur)
+        state = sumo.trafficlight.getRedYellowGreenState
+        return {"ego": ego, "tls": {tid: _call(state, tid) for tid in self._tls},
+                "static": static}
 
 
 class _Domain:
