@@ -213,13 +213,23 @@ def _nearest_lane(lane: Any) -> Any:
     return dist, jnp.argmin(dist, axis=-1)
 
 
-def speed_limit(tolerance: float = 0.0) -> RuleFn:
-    """Excess speed over the limit of the nearest lane: ``Σ_k max(0, v - limit - tol)^2``."""
+def speed_limit(tolerance: float = 0.0, decel: float | None = None) -> RuleFn:
+    """Excess speed over the limit of the nearest lane: ``Σ_k max(0, v - limit - tol)^2``.
+
+    ``decel`` m/s² (None: off): an ego already over the limit complies while it brakes at
+    least this hard, as drivers do at a lower limit: the limit at sample time ``t_k`` is
+    ``max(limit, v0 - decel t_k)`` with ``v0`` = ``scene.ego_v`` (without it, the excess
+    at the start, which no input changes, makes braking at full force the only optimum).
+    """
     tol = _positive("tolerance", tolerance, True)
+    dec = None if decel is None else _positive("decel", decel)
 
     def core(states: Any, times: Any, scene: Any, fx: Any, lane: Any) -> Any:
         _, idx = _nearest_lane(lane)
-        excess = jnp.maximum(0.0, states[:, 3] - jnp.asarray(scene.lane_speed)[idx] - tol)
+        limit = jnp.asarray(scene.lane_speed)[idx]
+        if dec is not None:
+            limit = jnp.maximum(limit, scene.ego_v - dec * times)
+        excess = jnp.maximum(0.0, states[:, 3] - limit - tol)
         return jnp.sum(excess * excess)
 
     return split_rule(core, uses_lane=True)
