@@ -149,6 +149,29 @@ def test_speed_limit_uses_the_nearest_lane() -> None:
     assert float(fn(_traj(W, 15.0), TIMES, sc)) == 0.0
 
 
+def _braking(v0: float, a: float) -> jnp.ndarray:
+    v = np.maximum(v0 - a * np.asarray(TIMES), 0.0)
+    x = np.cumsum(v) * 0.1
+    return jnp.asarray(np.stack([x, 0 * x, 0 * x, v], 1))
+
+
+def test_speed_limit_decel_lets_an_ego_over_the_limit_brake_gently() -> None:
+    sc = make_scene(LANES, [], (180.0, 0.0), 16.0)  # 2.1 m/s over the 13.89 m/s limit
+    plain, gentle = FNS["speed_limit"], get_rule("speed_limit", decel=3.0).fn
+    # braking at 3 m/s² complies with decel=3 (and at 6 as well); without decel only the
+    # harder braking reduces the violation, and neither removes it at the first samples
+    assert float(gentle(_braking(16.0, 3.0), TIMES, sc)) == 0.0
+    assert float(gentle(_braking(16.0, 6.0), TIMES, sc)) == 0.0
+    assert float(gentle(_braking(16.0, 2.0), TIMES, sc)) > 0.0
+    assert float(gentle(_traj(0.0, 16.0), TIMES, sc)) > 0.0  # holding the speed does not
+    assert 0.0 < float(plain(_braking(16.0, 6.0), TIMES, sc)) < float(
+        plain(_braking(16.0, 3.0), TIMES, sc))
+    # below the limit it is the plain rule
+    assert float(gentle(_traj(0.0, 13.0), TIMES, sc)) == float(plain(_traj(0.0, 13.0), TIMES, sc))
+    with pytest.raises(ValueError, match="decel"):
+        get_rule("speed_limit", decel=0.0)
+
+
 def test_bad_parameters_raise_value_errors_naming_them() -> None:
     with pytest.raises(ValueError, match="avoid_collision"):
         get_rule("avoid_collision", safety=1.0)  # unknown keyword
