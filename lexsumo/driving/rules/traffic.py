@@ -236,10 +236,10 @@ TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     # leader behind (with 0.3 m it did, and the ego stopped between two lanes), while a car
     # in the next lane (3.2 m) stays out with the ego 0.5 m off its centre
     {"name": "safe_distance", "corridor": 0.6},
-    # an ego over a (lower, anticipatory) limit brakes at 3 m/s² to meet it, not at full
-    # force (grid6 at 1 s steps: the turn's limit appeared 1 m/s below the ego's speed, it
-    # braked at 6 m/s² into the junction and stood in a crossing car's path)
-    {"name": "speed_limit", "decel": 3.0},
+    # not with decel=3 (brake gently back under a lower limit): it fixed grid6 ego 2 at
+    # 1 s steps but gave a collision on A10KW at 1 s and stops of 2.5-3.5 s at 0.5 s
+    # (docs/RULES.md, stop 20)
+    {"name": "speed_limit"},
     {"name": "curve_speed"},
     {"name": "route_lane", "tolerance": 0.5},
     # within 0.5 m of the centre: a 1.8 m car stays inside a 3.2 m lane; with the paper's
