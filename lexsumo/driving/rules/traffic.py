@@ -239,7 +239,7 @@ TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
     # not with decel=3 (brake gently back under a lower limit): it fixed grid6 ego 2 at
     # 1 s steps but gave a collision on A10KW at 1 s and stops of 2.5-3.5 s at 0.5 s
     # (docs/RULES.md, stop 20)
-    {"name": "speed_limit", "decel": 3.0},
+    {"name": "speed_limit"},
     {"name": "curve_speed"},
     {"name": "route_lane", "tolerance": 0.5},
     # within 0.5 m of the centre: a 1.8 m car stays inside a 3.2 m lane; with the paper's
