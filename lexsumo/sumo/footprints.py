@@ -84,12 +84,6 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     lane = net.lanes[k]
     shape, sl = lane.shape, lane.s
     d = speed * horizon
-    vias = [net.lane_index[v] for v in net.lane_vias.get(lane_id, ()) if v in net.lane_index]
-    if pos + d > sl[-1] and len(vias) == 1:  # on through its junction's only internal lane
-        via = net.lanes[vias[0]]
-        shape = np.concatenate([shape, via.shape])
-        sl = np.concatenate([sl, sl[-1] + np.hypot(*(via.shape[0] - shape[len(sl) - 1]))
-                             + via.s])
     s0, s1 = min(pos, sl[-1]), pos + d
 
     def at(q: float) -> np.ndarray:
