@@ -51,10 +51,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="with --gui: delay per simulation step, ms")
     p.add_argument("--fcd", choices=("ego", "all", "none"), default="ego",
                    help="fcd.xml content: the ego only (default), all vehicles, or none")
-    p.add_argument("--one-process", action="store_true",
-                   help="with --method sumo: perception and rules in SUMO's process (default: "
-                        "a second process for runs of 2000 steps or more on 2 or more cores; "
-                        "the same records)")
+    p.add_argument("--second-process", action="store_true",
+                   help="with --method sumo: perception and rules in a second process (the "
+                        "same records; faster on runs of about 2000 steps or more, its start "
+                        "costs ~1.5 s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     p.set_defaults(func=run_command)
 
@@ -114,7 +114,7 @@ def _run(args: argparse.Namespace, progress: bool) -> tuple[dict[str, Any], Path
 
     common = dict(quiet=args.quiet, progress=progress, gui=args.gui,
                   replan_every=args.replan_every, fcd=args.fcd, gui_delay_ms=args.delay,
-                  observe_process=False if args.one_process else None)
+                  observe_process=args.second_process)
     sumo_args = list(getattr(args, "sumo_args", []) or [])
     overrides = _parse_set(args.set)
     if args.sumocfg:

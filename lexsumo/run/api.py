@@ -26,7 +26,7 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
                  overrides: dict[str, Any] | None = None, quiet: bool = True,
                  progress: bool = False, gui: bool = False, replan_every: int | None = None,
                  hook: Any = None, planner: Any = None, fcd: str = "ego",
-                 gui_delay_ms: float | None = None, observe_process: bool | None = False
+                 gui_delay_ms: float | None = None, observe_process: bool = False
                  ) -> dict[str, Any]:
     """Run one scenario (a TOML path or a loaded Scenario); returns the run.json content.
 
@@ -40,8 +40,8 @@ def run_scenario(scenario: str | os.PathLike | Scenario, *, method: str | None =
     ``planner``: a prebuilt planner instead of one from the scenario's ``[planner]``.
     ``fcd``: ``"ego"`` (default, the ego only), ``"all"`` or ``"none"``;
     ``gui_delay_ms``: sumo-gui delay per step (with ``gui``); ``observe_process``: with
-    ``method="sumo"``, perception and rules in a second process (same records, faster on
-    long runs); None: when it pays off (``lexsumo.run.loop.second_process_pays``).
+    ``method="sumo"``, perception and rules in a second process (the same records; faster
+    from about 2000 steps: the worker takes ~1.5 s to start).
     """
     from lexsumo.run.overrides import apply_overrides
     from lexsumo.run.scenario import load_scenario
@@ -63,7 +63,7 @@ def run_sumocfg(cfg: str | os.PathLike, *, ego: str = "auto", begin: float = 0.0
                 gui: bool = False, replan_every: int | None = None, hook: Any = None,
                 planner_obj: Any = None, sumo_args: list[str] | None = None,
                 overrides: dict[str, Any] | None = None, fcd: str = "ego",
-                gui_delay_ms: float | None = None, observe_process: bool | None = False
+                gui_delay_ms: float | None = None, observe_process: bool = False
                 ) -> dict[str, Any]:
     """Take over ``ego`` (an id or ``"auto"``) in an existing SUMO configuration.
 

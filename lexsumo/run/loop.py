@@ -221,19 +221,6 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
         res.fail("error", f"{type(exc).__name__}: {exc}")
 
 
-AUTO_PROCESS_STEPS = 2000  # observed steps from which a second process saves time: it
-# costs ~1.5 s to start (Python, JAX, the network, the compile) and saves ~0.8 ms per step
-# on a 250-vehicle city at 0.1 s steps (docs/SUMO.md, overhead)
-
-
-def second_process_pays(spec: RunSpec) -> bool:
-    """The ``sumo`` method's second process saves wall time on this run: at least
-    ``AUTO_PROCESS_STEPS`` SUMO steps and a second core."""
-    steps = spec.duration / max(spec.step_length, 1e-9)
-    return (spec.method == SUMO_METHOD and steps >= AUTO_PROCESS_STEPS
-            and (os.cpu_count() or 1) >= 2)
-
-
 def _ctrl_kwargs(gui_delay_ms: float | None, observe_process: bool = False
                  ) -> dict[str, Any]:
     """``gui_delay_ms`` for the controller, only when given and accepted; and
@@ -285,15 +272,14 @@ def _finish_files(out: Path, files: dict[str, Path], fcd: str, res: _Outcome,
 def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True,
                 progress: bool = False, gui: bool = False, replan_every: int | None = None,
                 hook: Any = None, planner: Any = None, fcd: str = "ego",
-                gui_delay_ms: float | None = None, observe_process: bool | None = False
+                gui_delay_ms: float | None = None, observe_process: bool = False
                 ) -> dict[str, Any]:
     """Run a RunSpec into ``out_dir``; returns the run.json content (see the module doc).
 
     ``planner``: a prebuilt planner instead of one built from ``spec.planner``;
     ``fcd``: ``ego`` | ``all`` | ``none`` (``lexsumo.run.outputs``); ``gui_delay_ms``:
     passed to the controller (sumo-gui delay) when given; ``observe_process``: with the
-    ``sumo`` method, perception and rules in a second process (the same records); None:
-    when it pays off (:func:`second_process_pays`).
+    ``sumo`` method, perception and rules in a second process (the same records).
     """
     from lexsumo.run.paths import check_out_dir
     from lexsumo.sumo.session import SumoSession, sumo_binary
@@ -301,8 +287,6 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
     if replan_every is not None and replan_every < 1:
         raise ValueError(f"replan_every must be an integer >= 1, got {replan_every}")
     out = check_out_dir(out_dir)
-    if observe_process is None:
-        observe_process = second_process_pays(spec)
     ctrl_kwargs = _ctrl_kwargs(gui_delay_ms, observe_process and not gui)
     args, files = _sumo_args(spec, out, gui, fcd)  # checks before anything is written
     given = planner is not None

@@ -44,6 +44,17 @@ def test_scenario_records_equal_one_process(tmp_path: Path) -> None:
 FKK = OverheadCase("fkk_in", "fkk_in.sumocfg", 1.0, 30.0, 30.0, 30.0)
 
 
+def test_cli_second_process_flag(tmp_path: Path) -> None:
+    from lexsumo.cli.main import main
+
+    for flag, expected in (([], False), (["--second-process"], True)):
+        out = tmp_path / str(expected)
+        assert main(["run", str(INFEASIBLE), "--method", "sumo", "--duration", "3",
+                     "--out", str(out), "--quiet", *flag]) == 0
+        assert json.loads((out / "run.json").read_text())["observe_process"] is expected
+    pd.testing.assert_frame_equal(_steps(tmp_path / "False"), _steps(tmp_path / "True"))
+
+
 def _rows(tmp: Path, proc: bool, steps: int, extended: list[int]) -> list[dict]:
     from lexsumo.sumo.controller import EgoController
 
