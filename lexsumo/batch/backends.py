@@ -23,17 +23,13 @@ from typing import Any
 
 from lexsumo.batch.spec import BatchTask
 from lexsumo.batch.worker import TMP_PREFIX, commit_files, execute_task, record_failure
+from lexsumo.driving.planner_config import SINGLE_THREAD_ENV
 
 __all__ = ["iter_local", "iter_ray", "WORKER_ENV", "worker_env"]
 
-#: environment of worker processes: single-threaded BLAS/XLA (set before JAX is imported)
-WORKER_ENV = {
-    "OMP_NUM_THREADS": "1",
-    "OPENBLAS_NUM_THREADS": "1",
-    "MKL_NUM_THREADS": "1",
-    "XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
-    "LEXSUMO_THREADS": "1",  # planner.threads default: one process per core
-}
+#: environment of worker processes: single-threaded BLAS/XLA (set before JAX is imported),
+#: planner.threads 1: one process per core
+WORKER_ENV = SINGLE_THREAD_ENV
 MAX_ATTEMPTS = 3  # a run whose worker process dies is retried in a fresh pool
 
 

@@ -51,6 +51,15 @@ RULEBOOKS: dict[str, tuple[dict[str, Any], ...]] = {
 }
 DEFAULT_RULEBOOK = "paper"  # when neither planner.rules nor planner.rulebook is given
 THREADS_ENV = "LEXSUMO_THREADS"  # default of planner.threads (see default_threads)
+#: a process that runs one planner (or rule evaluator) beside others, one per core:
+#: single-threaded BLAS / XLA and planner (set before JAX is imported)
+SINGLE_THREAD_ENV = {
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
+    THREADS_ENV: "1",
+}
 
 
 def _default_rules() -> list[dict[str, Any]]:

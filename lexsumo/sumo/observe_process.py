@@ -19,7 +19,7 @@ worker is raised at that read.
 Protocol (a socket pair, ``multiprocessing.connection`` framing; request / reply only,
 so neither side blocks on a full pipe while the other sends):
 
-* ``("init", setup, snapshot)`` -> ``("ready", compile_s)``
+* ``("init", setup, snapshot)`` -> ``("ready", route arc length)``
 * ``("steps", [(t, pose, collided, snapshot, route), ...])``, no reply
 * ``("sync", need)`` -> ``("records", ([StepRecord, ...], route arc length))`` or
   ``("error", exc)``
@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo.driving.planner_config import SINGLE_THREAD_ENV
 from lexsumo.schema import StepRecord
 
 __all__ = ["ObserveProcess", "RemoteObserver", "RemoteRecord"]
@@ -49,11 +50,6 @@ ROUTE_BOUND = 2.0  # the route's arc length grows at most this many times the di
 ROUTE_MARGIN = 10.0
 TRACK_BEYOND = 200.0  # m: tracking stops with more than EXTEND_AHEAD + this ahead (each
 # re-entry waits for the worker; an extension by straightest successors adds ~EXTEND_AHEAD)
-
-#: the worker's environment: single-threaded XLA / BLAS (SUMO has the other core)
-WORKER_ENV = {"XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
-              "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-              "LEXSUMO_THREADS": "1"}
 
 
 class RemoteObserver:
@@ -92,8 +88,8 @@ class RemoteObserver:
                  "horizon": c.perception.horizon, "stop_walls": c.perception.stop_walls,
                  "areas": c.perception.areas, "planner": c.planner.config,
                  "params": c.params, "state": tuple(c.state), "t": t, "dt": c.dt}
-        self.proc.takeover(setup, self.reader.read())
-        self._synced(np.array([c.state.x, c.state.y]))
+        r._last_s = self.proc.takeover(setup, self.reader.read())
+        self._xy = np.array([c.state.x, c.state.y])
         c.compile_s = time.perf_counter() - t0
 
     def route_changed(self) -> None:
@@ -140,17 +136,12 @@ class RemoteObserver:
             bound = r._last_s + ROUTE_BOUND * self._travel + ROUTE_MARGIN
             if r.length - bound >= EXTEND_AHEAD:
                 return
-            self._synced(xy)
+            r._last_s = self.proc.route_s()  # the worker's, as the extension reads it
             self._tracking = True
         c._maybe_extend()
         r = c.route
         if r.length - r._last_s >= EXTEND_AHEAD + TRACK_BEYOND:
             self._tracking, self._xy, self._travel = False, xy, 0.0
-
-    def _synced(self, xy: np.ndarray) -> None:
-        """The controller's route takes the worker's arc length (waits for it)."""
-        self.ctrl.route._last_s = self.proc._last_s if self._seen == 0 else self.proc.route_s()
-        self._xy, self._travel = xy, 0.0
 
     def close(self) -> None:
         self.proc.close()
@@ -178,7 +169,7 @@ class ObserveProcess:
         # a plain subprocess, not multiprocessing's spawn: that re-runs the user's script
         # (a plugin loop without ``if __name__ == "__main__"`` would start SUMO again)
         ours, theirs = socket.socketpair()
-        env = {**os.environ, **WORKER_ENV}
+        env = {**os.environ, **SINGLE_THREAD_ENV}  # SUMO has the other core
         self._proc = subprocess.Popen(
             [sys.executable, "-m", "lexsumo.sumo.observe_worker", str(theirs.fileno())],
             pass_fds=(theirs.fileno(),), env=env, stdin=subprocess.DEVNULL)
@@ -192,16 +183,16 @@ class ObserveProcess:
         self._open = True
 
     def takeover(self, setup: dict[str, Any], snapshot: dict[str, Any]) -> float:
-        """Build the worker's Perception, planner rules and Observer (``setup``, see
-        :meth:`lexsumo.sumo.controller.EgoController._observe_setup`) on the takeover
-        snapshot, compile; the worker's compile time s."""
+        """Build the worker's Perception, planner rules and Observer (``setup``: see
+        :meth:`RemoteObserver.takeover`) on the takeover snapshot and compile; the
+        worker's route arc length m after that perception."""
         self._conn.send(("init", setup, snapshot))
         kind, value = self._recv()
         if kind == "error":
             self._open = False
             raise value
-        compile_s, self._last_s = value
-        return float(compile_s)
+        self._last_s = float(value)
+        return self._last_s
 
     def step(self, t: float, pose: Any, collided: bool, snapshot: dict[str, Any],
              route: tuple | None, expects_record: bool) -> RemoteRecord | None:

@@ -7,7 +7,6 @@ from __future__ import annotations
 import dataclasses
 import pickle
 import sys
-import time
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -41,7 +40,6 @@ class _Worker:
         from lexsumo.sumo.route import RoutePath
         from lexsumo.sumo.snapshot import ReplaySumo
 
-        t0 = time.perf_counter()
         self.net = load_network(setup["network"])
         self.sumo = ReplaySumo(setup["constants"], setup["ego_id"])
         self.sumo.load(snapshot)
@@ -65,7 +63,6 @@ class _Worker:
         self.planner.evaluate_motion(scene, motion, setup["dt"])
         if hasattr(self.planner, "evaluate_motions"):
             self.planner.evaluate_motions([scene], motion[None], [setup["dt"]])
-        self.compile_s = time.perf_counter() - t0
         self.pending: list[Any] = []
 
     def step(self, t: float, pose: tuple, collided: bool, snapshot: dict[str, Any],
@@ -118,7 +115,7 @@ def serve(conn: Any) -> None:
         if kind == "init":
             try:
                 worker = _Worker(*msg[1:])
-                conn.send(("ready", (worker.compile_s, worker.route._last_s)))
+                conn.send(("ready", worker.route._last_s))
             except BaseException as exc:  # noqa: BLE001
                 conn.send(("error", _picklable(exc)))
                 return

@@ -62,12 +62,7 @@ class SnapshotReader:
         """This step's reads: ``{"ego": {call: result}, "tls": {id: state},
         "static": {(call, id): result}}`` (static: only those not shipped before)."""
         v, sumo, ego_id = self.sumo.vehicle, self.sumo, self.ego_id
-        ego: dict[str, Any] = {}
-        for name in EGO_CALLS:
-            try:
-                ego[name] = getattr(v, name)(ego_id)
-            except Exception as exc:  # noqa: BLE001 - replayed as the same failure
-                ego[name] = _Raised(f"{type(exc).__name__}: {exc}")
+        ego = {name: _call(getattr(v, name), ego_id) for name in EGO_CALLS}
         static: dict[tuple[str, str], Any] = {}
         tls, links, cur = ego["getNextTLS"], ego["getNextLinks"], ego["getLaneID"]
         if tls and not isinstance(tls, _Raised):
