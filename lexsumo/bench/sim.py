@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
-REPS = 5  # interleaved (plain, lexsumo) pairs per overhead case
+REPS = 9  # interleaved rounds (plain, one process, two processes) per overhead case
 
 # (scenario, method, replan_every, duration s, duration s with --quick or None: skipped,
 # planner.starts or None: the scenario's). Durations count from the scenario's begin (the
@@ -92,8 +92,10 @@ def main(args: argparse.Namespace) -> int:
               f"{o['plain_ms']:.2f} (step {o['plain_sumo_ms']:.2f}) vs lexsumo --method sumo "
               f"{o['lexsumo_ms']:.2f} (step {o['lexsumo_sumo_ms']:.2f}) ms/step, ratio "
               f"{o['ratio']:.2f}; with a second process {o['lexsumo_2p_ms']:.2f} (step "
-              f"{o['lexsumo_2p_sumo_ms']:.2f}), ratio {o['ratio_2p']:.2f} (target <= 1.3)",
-              flush=True)
+              f"{o['lexsumo_2p_sumo_ms']:.2f}), ratio {o['ratio_2p']:.2f}; per step while "
+              f"SUMO runs {o['step_ratio']:.2f} / {o['step_ratio_2p']:.2f} (target <= 1.3), "
+              f"rows read after the last step {o['lexsumo_drain_ms']:.0f} / "
+              f"{o['lexsumo_2p_drain_ms']:.0f} ms", flush=True)
     if getattr(args, "json", None):
         Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
     return 0

@@ -43,7 +43,7 @@ if TYPE_CHECKING:
     from lexsumo.driving.planner import PlannerConfig
 
 _PLANNERS: dict[str, Any] = {}
-DRAIN_EVERY = 256  # records kept before their rows are read (a multiple of EVAL_BATCH)
+DRAIN_EVERY = 256  # records read at a time, the newest as many kept (a multiple of EVAL_BATCH)
 
 
 def get_planner(config: PlannerConfig) -> Any:
@@ -87,12 +87,16 @@ class _Outcome:
         """Keep ``rec``; its row is read by :meth:`drain` (the ``sumo`` method's records
         get their rules in batches: reading each at once would evaluate them one by one)."""
         self.queue.append((rec, sumo_ms))
-        if len(self.queue) >= DRAIN_EVERY:
-            self.drain()
+        if len(self.queue) >= 2 * DRAIN_EVERY:
+            self.drain(DRAIN_EVERY)
 
-    def drain(self) -> None:
-        """The queued records' rows and timings, in order."""
-        queue, self.queue = self.queue, []
+    def drain(self, n: int | None = None) -> None:
+        """The rows and timings of the oldest ``n`` queued records (all if None), in
+        order. The newest ``DRAIN_EVERY`` stay queued while the loop runs: with the
+        ``sumo`` method's second process (``--second-process``) their rules may not be
+        scored yet, and reading them would make SUMO's process wait for the worker."""
+        n = len(self.queue) if n is None else n
+        queue, self.queue = self.queue[:n], self.queue[n:]
         for rec, sumo_ms in queue:
             self._add(rec, sumo_ms)
 

@@ -13,8 +13,8 @@ which runs the same :func:`lexsumo.sumo.observer.observe_pose` on a
 The records are the same as in one process (``tests/sumo/test_observe_process.py``
 compares steps.parquet). ``step()`` returns a :class:`RemoteRecord` at once; reading
 any of its fields waits for the worker to have scored that step (the run loop reads
-rows every ``DRAIN_EVERY`` steps, so the pipeline drains that often). A failure in the
-worker is raised at that read.
+rows ``DRAIN_EVERY`` steps behind, so it does not wait until the run's end). A failure
+in the worker is raised at that read.
 
 Protocol (a socket pair, ``multiprocessing.connection`` framing; request / reply only,
 so neither side blocks on a full pipe while the other sends):
@@ -28,6 +28,7 @@ so neither side blocks on a full pipe while the other sends):
 
 from __future__ import annotations
 
+import math
 import os
 import socket
 import subprocess
@@ -63,7 +64,7 @@ class RemoteObserver:
         self.reader = SnapshotReader(ctrl.sumo, ctrl.ego_id)
         self._route: tuple | None = None  # the extended route, sent with the next step
         self._seen = 0
-        self._xy = np.zeros(2)  # the pose at the last route sync ...
+        self._xy = (0.0, 0.0)  # the pose (x, y) m at the last route sync ...
         self._travel = 0.0  # ... and the distance m travelled since
         self._tracking = False  # projecting the route here, as the worker does
 
@@ -89,7 +90,7 @@ class RemoteObserver:
                  "areas": c.perception.areas, "planner": c.planner.config,
                  "params": c.params, "state": tuple(c.state), "t": t, "dt": c.dt}
         r._last_s = self.proc.takeover(setup, self.reader.read())
-        self._xy = np.array([c.state.x, c.state.y])
+        self._xy = (float(c.state.x), float(c.state.y))
         c.compile_s = time.perf_counter() - t0
 
     def route_changed(self) -> None:
@@ -107,32 +108,34 @@ class RemoteObserver:
         rec = self.proc.step(t, st, c.link.collided(), self.reader.read(), self._route,
                              self._seen > 0)
         self._route, self._seen = None, self._seen + 1
-        xy = np.array([st.x, st.y])
         c.state = st
-        c._update_jaywalkers(t, xy)
+        if c.jaywalkers:
+            c._update_jaywalkers(t, np.array([st.x, st.y]))
         if c.extend_route:
-            self._route_upkeep(xy)
+            self._route_upkeep(st.x, st.y)
         return rec
 
-    def _route_upkeep(self, xy: np.ndarray) -> None:
+    def _route_upkeep(self, x: float, y: float) -> None:
         """The route extension of :func:`lexsumo.sumo.observer.observe_step`, on the
-        worker's route arc length (``route._last_s``, which the extension reads).
+        worker's route arc length (``route._last_s``, which the extension reads), for
+        the ego at ``(x, y)`` m.
 
         Far from the route's end (an upper bound of the worker's arc length, from the
         distance travelled since it was last known, is more than ``EXTEND_AHEAD`` +
-        ``ROUTE_MARGIN`` m before it) the extension cannot be due and nothing is done.
-        Nearer, the worker is waited for once, and from then on the route is projected
-        here at every step as the worker's perception does it (the same projections
-        from the same state: the same arc lengths), until an extension leaves the
-        route's end more than ``EXTEND_AHEAD + TRACK_BEYOND`` m ahead."""
+        ``ROUTE_MARGIN`` m before it) the extension cannot be due and nothing is done
+        (plain floats: this runs at every SUMO step). Nearer, the worker is waited for
+        once, and from then on the route is projected here at every step as the
+        worker's perception does it (the same projections from the same state: the
+        same arc lengths), until an extension leaves the route's end more than
+        ``EXTEND_AHEAD + TRACK_BEYOND`` m ahead."""
         from lexsumo.sumo.egolink import EXTEND_AHEAD
 
         c, r = self.ctrl, self.ctrl.route
         if self._tracking:
-            r.project(xy)
+            r.project(np.array([x, y]))
         else:
-            self._travel += float(np.hypot(*(xy - self._xy)))
-            self._xy = xy
+            self._travel += math.hypot(x - self._xy[0], y - self._xy[1])
+            self._xy = (x, y)
             bound = r._last_s + ROUTE_BOUND * self._travel + ROUTE_MARGIN
             if r.length - bound >= EXTEND_AHEAD:
                 return
@@ -141,7 +144,7 @@ class RemoteObserver:
         c._maybe_extend()
         r = c.route
         if r.length - r._last_s >= EXTEND_AHEAD + TRACK_BEYOND:
-            self._tracking, self._xy, self._travel = False, xy, 0.0
+            self._tracking, self._xy, self._travel = False, (x, y), 0.0
 
     def close(self) -> None:
         self.proc.close()

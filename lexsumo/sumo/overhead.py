@@ -86,7 +86,8 @@ def window(case: OverheadCase, mode: str, tmp: Path, steps: int) -> dict[str, An
     ``MODES``). ``ms_per_step``
     (whole loop, wall), ``cpu_ms_per_step`` (the process's CPU time: less sensitive to
     other loads on a shared machine), ``sumo_ms`` (``simulationStep`` alone), vehicles
-    mean / min."""
+    mean / min, ``loop_ms_per_step`` (the loop without ``drain_ms``, the rows read
+    after the last step)."""
     sumo = _start_game(case, tmp)
     try:
         while sumo.simulation.getTime() < case.begin - 1e-9:
@@ -114,17 +115,20 @@ def window(case: OverheadCase, mode: str, tmp: Path, steps: int) -> dict[str, An
                 sumo.vehicle.getContextSubscriptionResults(ego)
             elif not ctrl.finished:
                 recs.append(ctrl.step())
+        t_loop = clock()
         if ctrl is not None:  # every record's row, the last batch's rules included
             ctrl._observer.batch.flush()
             rows = [r.row() for r in recs if r is not None]
             assert len(rows) >= steps - 1
-        ms = (clock() - t0) * 1e3 / steps
+        t_end = clock()
+        ms = (t_end - t0) * 1e3 / steps
         cpu = (time.process_time() - c0) * 1e3 / steps
         if ctrl is not None:
             ctrl.close()
         return {"ego": ego, "vehicles_mean": statistics.fmean(counts),
                 "vehicles_min": min(counts), "ms_per_step": ms, "cpu_ms_per_step": cpu,
-                "sumo_ms": sim * 1e3 / steps}
+                "sumo_ms": sim * 1e3 / steps, "loop_ms_per_step": (t_loop - t0) * 1e3 / steps,
+                "drain_ms": (t_end - t_loop) * 1e3}
     finally:
         sumo.close()
 
@@ -132,7 +136,10 @@ def window(case: OverheadCase, mode: str, tmp: Path, steps: int) -> dict[str, An
 def compare(case: OverheadCase, tmp: Path, reps: int = 3, quick: bool = False
             ) -> dict[str, Any]:
     """``reps`` interleaved rounds (plain, lexsumo, lexsumo-2p) of :func:`window`:
-    medians; ``ratio`` / ``ratio_2p`` = lexsumo in one / two processes over plain."""
+    medians; ``ratio`` / ``ratio_2p`` = lexsumo in one / two processes over plain, the
+    whole window; ``step_ratio`` / ``step_ratio_2p`` the same per step while SUMO runs,
+    without the rows read after its last step (``drain_ms``, once per run: the second
+    process's last steps and partial rule batch are scored then)."""
     steps = int(round((case.duration_quick if quick else case.duration) / STEP))
     runs: dict[str, list[dict]] = {m: [] for m in MODES}
     for i in range(reps):
@@ -154,6 +161,8 @@ def compare(case: OverheadCase, tmp: Path, reps: int = 3, quick: bool = False
         out |= {f"lexsumo{sfx}_ms": ms, f"ratio{sfx}": ms / max(plain, 1e-9),
                 f"lexsumo{sfx}_sumo_ms": med(m, "sumo_ms"), f"lexsumo{sfx}_cpu_ms": cpu,
                 f"cpu_ratio{sfx}": cpu / max(plain_cpu, 1e-9),
+                f"lexsumo{sfx}_drain_ms": med(m, "drain_ms"),
+                f"step_ratio{sfx}": med(m, "loop_ms_per_step") / max(plain, 1e-9),
                 f"all_ratios{sfx}": [b["ms_per_step"] / max(a["ms_per_step"], 1e-9)
                                      for a, b in zip(runs["plain"], runs[m], strict=True)]}
     return out

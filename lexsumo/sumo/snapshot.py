@@ -57,12 +57,16 @@ class SnapshotReader:
         self.sumo, self.ego_id = sumo, ego_id
         self._tls: list[str] = []  # every light the ego has had ahead (Perception's memory)
         self._sent: set[tuple[str, str]] = set()  # internal lanes' static reads shipped
+        self._ego_calls = [(name, getattr(sumo.vehicle, name)) for name in EGO_CALLS]
 
     def read(self) -> dict[str, Any]:
         """This step's reads: ``{"ego": {call: result}, "tls": {id: state},
         "static": {(call, id): result}}`` (static: only those not shipped before)."""
-        v, sumo, ego_id = self.sumo.vehicle, self.sumo, self.ego_id
-        ego = {name: _call(getattr(v, name), ego_id) for name in EGO_CALLS}
+        sumo, ego_id = self.sumo, self.ego_id
+        try:  # one handler for the usual step (this runs at every SUMO step)
+            ego = {name: f(ego_id) for name, f in self._ego_calls}
+        except Exception:  # noqa: BLE001 - read again, each failure kept for the replay
+            ego = {name: _call(f, ego_id) for name, f in self._ego_calls}
         static: dict[tuple[str, str], Any] = {}
         tls, links, cur = ego["getNextTLS"], ego["getNextLinks"], ego["getLaneID"]
         if tls and not isinstance(tls, _Raised):
