@@ -37,13 +37,20 @@ from typing import TYPE_CHECKING, Any
 from lexsumo.run.records import summarise, versions, write_run_json, write_steps
 from lexsumo.run.spec import AUTO_SEARCH_S, RunSpec
 from lexsumo.schema import STATUS_FAILED, STATUS_OK, SUMO_METHOD, RunRecord
-from lexsumo.sumo.vehicles import expected_vehicles, insert_ego, pick_auto_ego, require_present
+from lexsumo.sumo.vehicles import (
+    AUTO_CLEARANCE,
+    expected_vehicles,
+    insert_ego,
+    pick_auto_ego,
+    require_present,
+)
 
 if TYPE_CHECKING:
     from lexsumo.driving.planner import PlannerConfig
 
 _PLANNERS: dict[str, Any] = {}
 DRAIN_EVERY = 256  # records read at a time, the newest as many kept (a multiple of EVAL_BATCH)
+AUTO_REPORT_S = 5.0  # s of wall time between `--ego auto` search lines
 
 
 def get_planner(config: PlannerConfig) -> Any:
@@ -150,20 +157,47 @@ def _progress_bar(spec: RunSpec, enabled: bool) -> Any:
                      file=sys.stderr, disable=not enabled, desc=spec.name, leave=False)
 
 
-def _auto_ego(sumo: Any, spec: RunSpec, t: float) -> str:
-    """``--ego auto``: a passenger car departing after ``spec.begin``, "" while none has."""
-    vid = pick_auto_ego(sumo) if t >= spec.begin - 1e-9 else ""
-    if not vid and (t > spec.begin + AUTO_SEARCH_S
-                    or expected_vehicles(sumo) <= 0):
-        raise ValueError(f"--ego auto: no passenger car departs after t={spec.begin:g} s")
-    return vid
+class _AutoSearch:
+    """``--ego auto``: a passenger car departing after ``spec.begin`` with room around
+    it (:func:`lexsumo.sumo.vehicles.pick_auto_ego`); while the search runs, a line on
+    stderr every ``AUTO_REPORT_S`` s of wall time (unless quiet): in a jammed network
+    every car may depart beside another, and the search goes on for ``AUTO_SEARCH_S``
+    s of simulated time."""
+
+    def __init__(self, spec: RunSpec, report: bool) -> None:
+        self.spec, self.report = spec, report
+        self.tally: dict[str, int] = {}
+        self._next = time.perf_counter() + AUTO_REPORT_S
+
+    def __call__(self, sumo: Any, t: float) -> str:
+        """The car picked at ``t`` s, "" while none has departed; a ValueError when
+        none will."""
+        spec = self.spec
+        vid = pick_auto_ego(sumo, self.tally) if t >= spec.begin - 1e-9 else ""
+        if vid:
+            return vid
+        if t > spec.begin + AUTO_SEARCH_S or expected_vehicles(sumo) <= 0:
+            raise ValueError(f"--ego auto: no passenger car departed with "
+                             f"{AUTO_CLEARANCE:g} m clear on its edge between t="
+                             f"{spec.begin:g} and {t:g} s ({self._counts()}); pick one "
+                             f"with --ego ID")
+        if self.report and time.perf_counter() >= self._next:
+            self._next = time.perf_counter() + AUTO_REPORT_S
+            print(f"--ego auto: searching at t={t:g} s ({self._counts()}, none with "
+                  f"{AUTO_CLEARANCE:g} m clear yet)", file=sys.stderr, flush=True)
+        return ""
+
+    def _counts(self) -> str:
+        return (f"{self.tally.get('departed', 0)} vehicles departed, "
+                f"{self.tally.get('cars', 0)} of them passenger cars")
 
 
 def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
            replan_every: int | None, hook: Any, bar: Any,
-           ctrl_kwargs: dict[str, Any] | None = None) -> None:
+           ctrl_kwargs: dict[str, Any] | None = None, report: bool = False) -> None:
     """Step SUMO until the run ends, filling ``res``; run failures are recorded in
-    ``res``, a ValueError (bad input only seen while running) propagates."""
+    ``res``, a ValueError (bad input only seen while running) propagates. ``report``:
+    the ``--ego auto`` search's progress lines on stderr."""
     from lexsumo.sumo.controller import EgoController, EgoFault
     from lexsumo.sumo.session import sumo_errors
     from lexsumo.sumo.vehicles import ego_vtype
@@ -179,6 +213,7 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
             jaywalkers=spec.jaywalkers, replan_every=replan_every, **(ctrl_kwargs or {}))
 
     t_end = None if spec.duration_from_takeover else spec.begin + spec.duration
+    auto = _AutoSearch(spec, report)
     try:
         res.ctrl = make_ctrl(spec.ego_id) if spec.ego_id else None
         while True:
@@ -189,7 +224,7 @@ def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,
             if hook is not None:
                 hook(t, sumo)
             if res.ctrl is None:
-                spec.ego_id = _auto_ego(sumo, spec, t)
+                spec.ego_id = auto(sumo, t)
                 if not spec.ego_id:
                     continue
                 res.ctrl = make_ctrl(spec.ego_id)
@@ -311,7 +346,8 @@ def closed_loop(spec: RunSpec, *, out_dir: str | os.PathLike, quiet: bool = True
         if spec.insert is not None:
             insert_ego(session.module, spec.ego_id, spec.insert)
         bar = _progress_bar(spec, progress and not quiet)
-        _drive(session, spec, planner, res, replan_every, hook, bar, ctrl_kwargs)
+        _drive(session, spec, planner, res, replan_every, hook, bar, ctrl_kwargs,
+               report=not quiet)
     except ValueError:
         bad_input = True
         raise
