@@ -29,6 +29,8 @@ from lexsumo.sumo.footprints import footprints_overlap
 from lexsumo.sumo.perceive import Perceived
 
 EVAL_BATCH = 32  # observed steps evaluated in one call (lexsumo.driving.planner.MOTION_BATCH)
+MIN_BATCHED = 8  # fewer steps are evaluated one by one: one padded call costs about as
+# much as 7 single ones (the jaywalker's 22-step last batch: 1.5 vs 4.9 ms)
 
 
 @dataclass(frozen=True)
@@ -73,8 +75,9 @@ _DEFERRED = frozenset({"rank", "violations", "row"})
 
 class MotionBatch:
     """Observed steps waiting for their rules: one ``planner.evaluate_motions`` call per
-    ``size`` steps (a planner without it, or a partial batch: ``evaluate_motion`` per
-    step). Each Scene is validated when its step is added."""
+    ``size`` steps, or per partial batch of at least ``MIN_BATCHED`` (a planner without
+    it, or fewer steps: ``evaluate_motion`` per step). Each Scene is validated when its
+    step is added."""
 
     def __init__(self, planner: PlannerLike, rule_names: tuple[str, ...], size: int) -> None:
         self.planner, self.rule_names = planner, rule_names
@@ -97,7 +100,7 @@ class MotionBatch:
         if not items:
             return
         pl = self.planner
-        if len(items) == self.size > 1:
+        if self.size > 1 and len(items) >= MIN_BATCHED:  # a partial batch too (padded)
             viols = pl.evaluate_motions([it[1] for it in items],  # type: ignore[attr-defined]
                                         np.stack([it[2] for it in items]),
                                         [it[3] for it in items], checked=self._checks)

@@ -44,8 +44,9 @@ def _record(names, scene):
 
 @pytest.mark.parametrize("n", [32, 45, 7])
 def test_batched_records_equal_single_evaluation(planner, n):
-    """Full batches (one vmapped call) and the rest read early: the same rank and
-    violations as evaluate_motion per step, bit for bit."""
+    """Full batches (one vmapped call) and the rest read early (45: 13 left, one padded
+    call; 7: below MIN_BATCHED, one by one): the same rank and violations as
+    evaluate_motion per step, bit for bit."""
     names = tuple(planner.rule_names)
     steps = _steps(n, seed=n)
     batch = MotionBatch(planner, names, 32)
