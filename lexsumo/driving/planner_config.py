@@ -35,6 +35,8 @@ METHOD_OPTIONS: dict[str, dict[str, Any]] = {
     # wheel's cross and A10KW at 0.1 s the ego stood 7-12 s where changing lanes violates
     # route_lane and standing only progress (docs/SOLVERS.md)
     "time-scale": {"rho": 5.0, "max_iter": 30},
+    # the same schedule, then the polish with its own defaults (bench quality's variant)
+    "lex-polish": {"rho": 5.0, "max_iter": 30},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }

@@ -1,6 +1,6 @@
 """The paper's case studies in the offline world (Section V): closed loops of Algorithm 1
-(central-path) and Algorithm 2 (time-scale), checked against a dense search over the
-inputs for the minimum rank at every step."""
+(central-path), Algorithm 2 (time-scale) and the lexicographic polish (lex-polish),
+checked against a dense search over the inputs for the minimum rank at every step."""
 
 from __future__ import annotations
 
@@ -42,7 +42,7 @@ def _dense_min_rank(planner: Planner, scene) -> int:
     return dense_min_rank(planner, scene, 5)
 
 
-@pytest.mark.parametrize("method", ["time-scale", "central-path"])
+@pytest.mark.parametrize("method", ["time-scale", "central-path", "lex-polish"])
 def test_infeasible_jaywalker_overtakes_via_the_oncoming_lane_and_returns(method: str) -> None:
     r = _loop(method, "jaywalker-infeasible")
     assert not r.fallback.any()
@@ -70,7 +70,7 @@ def test_stopping_is_infeasible_at_50_and_feasible_at_18_kmh() -> None:
     assert p.rulebook.violations(brake, p._local(perceive(c, c.ego0)))[0] > 0
 
 
-@pytest.mark.parametrize("method", ["time-scale", "central-path"])
+@pytest.mark.parametrize("method", ["time-scale", "central-path", "lex-polish"])
 def test_feasible_jaywalker_stops_in_lane_before_the_pedestrian(method: str) -> None:
     r = _loop(method, "jaywalker-feasible")
     assert not r.fallback.any()
@@ -84,7 +84,7 @@ def test_feasible_jaywalker_stops_in_lane_before_the_pedestrian(method: str) -> 
     assert np.all(np.abs(r.fine_states[:, 1]) < 0.1 + 1e-3)
 
 
-@pytest.mark.parametrize("method", ["time-scale", "central-path"])
+@pytest.mark.parametrize("method", ["time-scale", "central-path", "lex-polish"])
 def test_post_overtake_returns_to_the_matching_lane(method: str) -> None:
     r = _loop(method, "post-overtake")
     assert not r.fallback.any()
