@@ -45,7 +45,6 @@ from lexsumo.driving.starts import build_starts
 REF_VERSION = 2
 REF_TOL = 1e-9  # the reference counts a level as satisfied only below this (no slack use)
 REL, FLOOR = 1e-3, 1e-5  # "equal" per level: within max(REL * |ref|, FLOOR)
-TS_BUDGET = {"rho": 5.0, "max_iter": 30}  # the planner's time-scale budget (METHOD_OPTIONS)
 # name -> (method, starts, build_starts?, solver options)
 VARIANTS: dict[str, tuple[str, int, bool, dict[str, Any]]] = {
     "time-scale": ("time-scale", 8, False, {}),
@@ -54,9 +53,9 @@ VARIANTS: dict[str, tuple[str, int, bool, dict[str, Any]]] = {
     "preemptive": ("preemptive", 2, False, {}),
     "weighted-sum": ("weighted-sum", 8, False, {}),
     "dws": ("dws", 8, False, {}),
-    "lex-polish": ("lex-polish", 8, False, TS_BUDGET),
+    "lex-polish": ("lex-polish", 8, False, {}),
     "time-scale+starts": ("time-scale", 8, True, {}),
-    "lex-polish+starts": ("lex-polish", 8, True, TS_BUDGET),
+    "lex-polish+starts": ("lex-polish", 8, True, {}),
 }
 
 

@@ -35,11 +35,11 @@ METHOD_OPTIONS: dict[str, dict[str, Any]] = {
     # wheel's cross and A10KW at 0.1 s the ego stood 7-12 s where changing lanes violates
     # route_lane and standing only progress (docs/SOLVERS.md)
     "time-scale": {"rho": 5.0, "max_iter": 30},
-    # the same schedule, then the polish with its own defaults (bench quality's variant)
-    "lex-polish": {"rho": 5.0, "max_iter": 30},
     "dws": {"max_iter": 150},
     "weighted-sum": {"max_iter": 150},
 }
+# lex-polish: the time-scale schedule and budget, then the polish with its own defaults
+METHOD_OPTIONS["lex-polish"] = dict(METHOD_OPTIONS["time-scale"])
 #: PlannerConfig field -> solver option; a method not listing the option rejects the field
 SOLVER_FIELDS = {"lambda0": "lam0", "rho": "rho", "max_iter": "max_iter"}
 

@@ -30,6 +30,7 @@ import dataclasses
 import os
 import sys
 import time
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -166,7 +167,7 @@ class _AutoSearch:
 
     def __init__(self, spec: RunSpec, report: bool) -> None:
         self.spec, self.report = spec, report
-        self.tally: dict[str, int] = {}
+        self.tally: Counter[str] = Counter()
         self._next = time.perf_counter() + AUTO_REPORT_S
 
     def __call__(self, sumo: Any, t: float) -> str:
@@ -188,8 +189,8 @@ class _AutoSearch:
         return ""
 
     def _counts(self) -> str:
-        return (f"{self.tally.get('departed', 0)} vehicles departed, "
-                f"{self.tally.get('cars', 0)} of them passenger cars")
+        return (f"{self.tally['departed']} vehicles departed, "
+                f"{self.tally['cars']} of them passenger cars")
 
 
 def _drive(session: Any, spec: RunSpec, planner: Any, res: _Outcome,

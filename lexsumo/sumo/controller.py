@@ -286,7 +286,11 @@ class EgoController:
                 raise fault from exc
             raise
 
-    def _update_jaywalkers(self, t: float, ego_xy: np.ndarray | None) -> None:
+    def _update_jaywalkers(self, t: float, ego: EgoState | None) -> None:
+        """Move the scripted pedestrians for the ego at ``ego`` (None: not taken over)."""
+        if not self.jaywalkers:
+            return
+        ego_xy = None if ego is None else np.array([ego.x, ego.y])
         for j in self.jaywalkers:
             j.update(self.sumo, t, self.dt, ego_xy)
 
@@ -327,7 +331,7 @@ class EgoController:
             self.finished, self.end_reason = True, "arrived"
         else:
             self._maybe_extend()
-        self._update_jaywalkers(t, np.array([new_st.x, new_st.y]))
+        self._update_jaywalkers(t, new_st)
         t4 = time.perf_counter()
         self.state = new_st
         self._n += 1

@@ -109,8 +109,7 @@ class RemoteObserver:
                              self._seen > 0)
         self._route, self._seen = None, self._seen + 1
         c.state = st
-        if c.jaywalkers:
-            c._update_jaywalkers(t, np.array([st.x, st.y]))
+        c._update_jaywalkers(t, st)
         if c.extend_route:
             self._route_upkeep(st.x, st.y)
         return rec

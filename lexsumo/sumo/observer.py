@@ -175,7 +175,7 @@ def observe_step(ctrl: Any, t: float) -> StepRecord | None:
     rec = observe_pose(ctrl._observer, ctrl.perception, ctrl._record, t, st,
                        ctrl.link.collided(), (ctrl.length, ctrl.width))
     ctrl.state = st
-    ctrl._update_jaywalkers(t, np.array([st.x, st.y]))
+    ctrl._update_jaywalkers(t, st)
     ctrl._maybe_extend()
     return rec
 

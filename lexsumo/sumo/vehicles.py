@@ -7,6 +7,7 @@ here because only ``lexsumo/sumo/`` talks to SUMO.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from typing import Any
 
 EGO_TYPE = "lexsumo_ego_type"
@@ -38,21 +39,21 @@ def expected_vehicles(sumo: Any) -> int:
 AUTO_CLEARANCE = 15.0  # m: `--ego auto` skips cars departing next to another vehicle
 
 
-def pick_auto_ego(sumo: Any, tally: dict[str, int] | None = None) -> str:
+def pick_auto_ego(sumo: Any, tally: Counter[str] | None = None) -> str:
     """A passenger car (vClass passenger, length <= 6 m) among the vehicles just departed,
     with no other vehicle within AUTO_CLEARANCE m on its edge (a car inserted beside
     another would start the run inside a near-collision). ``tally`` (if given) counts
     the ``departed`` vehicles looked at and the ``cars`` among them."""
     departed = sorted(sumo.simulation.getDepartedIDList())
     if tally is not None:
-        tally["departed"] = tally.get("departed", 0) + len(departed)
+        tally["departed"] += len(departed)
     for vid in departed:
         try:
             if (sumo.vehicle.getVehicleClass(vid) != "passenger"
                     or sumo.vehicle.getLength(vid) > 6.0):
                 continue
             if tally is not None:
-                tally["cars"] = tally.get("cars", 0) + 1
+                tally["cars"] += 1
             x, y = sumo.vehicle.getPosition(vid)
             others = [o for o in sumo.edge.getLastStepVehicleIDs(sumo.vehicle.getRoadID(vid))
                       if o != vid]
