@@ -287,12 +287,9 @@ class EgoController:
             raise
 
     def _update_jaywalkers(self, t: float, ego: EgoState | None) -> None:
-        """Move the scripted pedestrians for the ego at ``ego`` (None: not taken over)."""
-        if not self.jaywalkers:
-            return
-        ego_xy = None if ego is None else np.array([ego.x, ego.y])
-        for j in self.jaywalkers:
-            j.update(self.sumo, t, self.dt, ego_xy)
+        xy = None if ego is None or not self.jaywalkers else np.array([ego.x, ego.y])
+        for j in self.jaywalkers:  # the ego's position built only when there are any
+            j.update(self.sumo, t, self.dt, xy)
 
     def _record(self, *args: Any, **kw: Any) -> StepRecord:
         return make_record(self.rule_names, *args, size=(self.length, self.width), **kw)
@@ -345,8 +342,7 @@ class EgoController:
 
     def _replan(self, scene: Scene, t: float) -> float:
         """Plan from ``scene`` at ``t`` s; the plan's solve time ms."""
-        self._plan = self.planner.plan(scene)
-        self._plan_t = t
+        self._plan, self._plan_t = self.planner.plan(scene), t
         return float(self._plan.plan_ms)
 
     def _input(self, t: float) -> np.ndarray:
