@@ -35,7 +35,7 @@ DEFAULT_MASS = 1500.0
 def vehicle_vars(tc: Any) -> list[int]:
     """The vehicle context subscription's variables (``tc``: the module's constants)."""
     return [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH,
-            tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION]
+            tc.VAR_VEHICLECLASS, tc.VAR_LANE_ID, tc.VAR_LANEPOSITION, tc.VAR_SIGNALS]
 
 
 def person_vars(tc: Any) -> list[int]:
@@ -92,7 +92,8 @@ def read_agents(res: dict, tc: Any, ego_id: str, ego: EgoState, t: float, keep: 
             length, width = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH]
             x, y = px - 0.5 * length * c, py - 0.5 * length * s
             vx, vy = speed * c, speed * s
-            lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy))
+            lazy[aid] = (lane_id, r.get(tc.VAR_LANEPOSITION), speed, (vx, vy),
+                         int(r.get(tc.VAR_SIGNALS, 0)))
             occ.append((lane_id, r.get(tc.VAR_LANEPOSITION, 0.0), speed, length))
             mass = MASS_BY_VCLASS.get(r[k_class], DEFAULT_MASS)
             kind = KIND_VEHICLE

@@ -71,13 +71,18 @@ def footprints_overlap(ego: EgoState, length: float, width: float, agents: list[
 
 
 def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, speed: float,
-                  heading_vel: tuple[float, float]) -> tuple[float, float]:
-    """A vehicle's predicted velocity (world, m/s): the chord of its lane's centre line
+                  heading_vel: tuple[float, float], signals: int = 0) -> tuple[float, float]:
+    """A vehicle's predicted velocity (world, m/s): the chord of its path's centre line
     over the distance it drives in ``horizon`` s from its lane position, so that a
     vehicle on a curved or angled lane beside the ego is predicted along its lane, not
     along its momentary heading across the ego's path (as a bus on the lane merging
-    beside the ego at fkk_in's red light was). Its heading's velocity when the lane
-    or position is unknown, or the vehicle hardly moves."""
+    beside the ego at fkk_in's red light was). Beyond its lane's end the path goes on
+    over the lanes it drives onto (:meth:`NetworkGeometry.next_lane`, chosen by its
+    blinker ``signals``), so a car turning at a junction is predicted into its turn, not
+    straight ahead across the junction (grid6 at 1 s: a car turning off beside the
+    ego's own turn was predicted into it, and the ego braked off its lane). Its
+    heading's velocity when the lane or position is unknown, or the vehicle hardly
+    moves."""
     k = net.lane_index.get(lane_id)
     if k is None or pos is None or speed < 0.5 or pos < 0.0:
         return heading_vel
@@ -85,6 +90,8 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     shape, sl = lane.shape, lane.s
     d = speed * horizon
     s0, s1 = min(pos, sl[-1]), pos + d
+    if s1 > sl[-1]:
+        shape, sl = _path_ahead(net, lane, signals, s1)
 
     def at(q: float) -> np.ndarray:
         if q <= sl[-1]:
@@ -92,7 +99,7 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
         seg = shape[-1] - shape[-2]
         return shape[-1] + (q - sl[-1]) * seg / max(float(np.hypot(*seg)), 1e-9)
 
-    if s1 <= sl[-1]:  # both on the lane: one interpolation per axis (same values)
+    if s1 <= sl[-1]:  # both on the path: one interpolation per axis (same values)
         q = np.array([s0, s1])
         xs, ys = np.interp(q, sl, shape[:, 0]), np.interp(q, sl, shape[:, 1])
         cx, cy = xs[1] - xs[0], ys[1] - ys[0]
@@ -102,3 +109,24 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     if n < 1e-6:
         return heading_vel
     return speed * cx / n, speed * cy / n
+
+
+def _path_ahead(net: Any, lane: Any, signals: int, reach: float
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """``(xy (K, 2), s (K,))``: ``lane``'s shape and then the lanes a vehicle on it drives
+    onto (at most 3) until the path is ``reach`` m long or unknown."""
+    shapes, total, cur = [lane.shape], lane.length, lane
+    for _ in range(3):
+        nxt = net.next_lane(cur.id, signals) if total < reach else None
+        if nxt is None:
+            break
+        total += float(np.hypot(*(nxt.shape[0] - shapes[-1][-1]))) + nxt.length
+        shapes.append(nxt.shape)
+        cur = nxt
+    if len(shapes) == 1:
+        return lane.shape, lane.s
+    xy = np.concatenate(shapes)
+    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    keep = np.concatenate([[True], seg > 1e-6])
+    xy = xy[keep]
+    return xy, np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])

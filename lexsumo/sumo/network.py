@@ -28,6 +28,9 @@ MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
 # cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver turned at 10)
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
 
+#: blinker bits (TraCI VAR_SIGNALS: 1 right, 2 left) -> SUMO link directions, preferred first
+TURN_DIRS: dict[int, tuple[str, ...]] = {0: ("s",), 1: ("r", "R"), 2: ("l", "L", "t")}
+
 _CACHE: dict[tuple[str, float], NetworkGeometry] = {}
 
 
@@ -77,6 +80,9 @@ class NetworkGeometry:
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
         self.lane_vias: dict[str, set[str]] = {}  # normal lane -> first internal lanes it feeds
         self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
+        # lane -> its links [(SUMO direction s/l/r/t/L/R, next lane: the internal one or the
+        # edge's lane)]; an internal lane's one link to what follows it
+        self.lane_links: dict[str, list[tuple[str, str]]] = {}
         # junction id -> paved polygon (Q, 2) m world (``junction.getShape``, >= 3 points)
         self.junction_shapes: dict[str, np.ndarray] = {
             n.getID(): np.asarray(n.getShape(), dtype=float)[:, :2] for n in net.getNodes()
@@ -134,6 +140,8 @@ class NetworkGeometry:
                     k_from = self.lane_index.get(c.getFromLane().getID())
                     if k_from is not None:
                         self.lane_next_edges.setdefault(k_from, set()).add(tid)
+                    self.lane_links.setdefault(c.getFromLane().getID(), []).append(
+                        (c.getDirection(), via or c.getToLane().getID()))
                     if via:
                         self.via_from.setdefault(via, set()).add(c.getFromLane().getID())
                         self.lane_vias.setdefault(c.getFromLane().getID(), set()).add(via)
@@ -150,6 +158,8 @@ class NetworkGeometry:
                             outs = []
                         for c2 in outs[:1]:
                             nxt_via = c2.getViaLaneID() or ""
+                            self.lane_links.setdefault(via, [(c2.getDirection(), nxt_via or
+                                                              c2.getToLane().getID())])
                         via = nxt_via
                     total = sum(self.lanes[self.lane_index[v]].length for v in chain
                                 if _bend(self.lanes[self.lane_index[v]].shape) >= CURVED_LANE)
@@ -320,6 +330,24 @@ class NetworkGeometry:
                 v = min(v, self.lanes[self.lane_index[via]].speed, math.sqrt(a_lat * r))
             cache[key] = v
         return cache[key]
+
+    def next_lane(self, lane_id: str, signals: int = 0) -> LaneGeom | None:
+        """The lane a vehicle on ``lane_id`` drives onto next: its only link, else the one
+        its blinker shows (``signals``: TraCI's VAR_SIGNALS bits, 0 right, 1 left; SUMO's
+        drivers blink 7 s before a turn), straight without one; None if unknown, or if
+        both blinkers are on or no link goes the shown way."""
+        links = self.lane_links.get(lane_id)
+        if not links:
+            return None
+        if len(links) > 1:
+            dirs = TURN_DIRS.get(signals & 3)
+            if dirs is None:
+                return None
+            links = sorted((lk for lk in links if lk[0] in dirs), key=lambda lk: dirs.index(lk[0]))
+            if not links:
+                return None
+        k = self.lane_index.get(links[0][1])
+        return None if k is None else self.lanes[k]
 
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""

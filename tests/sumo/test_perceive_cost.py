@@ -68,7 +68,9 @@ def _fake_net(rng: np.random.Generator) -> SimpleNamespace:
         s = _arc(shape)
         lanes.append(LaneGeom(f"e{i}_0", f"e{i}", 0, shape, s, 3.2, 13.9, float(s[-1]),
                               False, frozenset({"passenger"})))
-    return SimpleNamespace(lanes=lanes, lane_index={ln.id: i for i, ln in enumerate(lanes)})
+    # no links: beyond a lane's end the prediction goes straight on (as the reference)
+    return SimpleNamespace(lanes=lanes, lane_index={ln.id: i for i, ln in enumerate(lanes)},
+                           next_lane=lambda lane_id, signals=0: None)
 
 
 def test_lane_velocity_same_as_per_point():

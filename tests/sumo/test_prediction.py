@@ -1,5 +1,6 @@
 """Perception's prediction of other vehicles and the stop lines it keeps, without a running
-SUMO: followers keep their distance, vehicles move along their lane, a light SUMO drops
+SUMO: followers keep their distance, vehicles move along their lane and into the turn
+their blinker shows, a light SUMO drops
 while the ego's front touches its line still binds."""
 
 from __future__ import annotations
@@ -62,6 +63,32 @@ def test_a_vehicle_is_predicted_along_its_lane_not_its_heading():
     np.testing.assert_allclose(np.asarray(got) / v, chord, atol=1e-9)
     assert lane_velocity(me.net, me.horizon, "no-such-lane", pos, v, (1.0, 2.0)) == (1.0, 2.0)
     assert lane_velocity(me.net, me.horizon, lane.id, pos, 0.2, (0.2, 0.0)) == (0.2, 0.0)
+
+
+def test_a_vehicle_at_its_lane_end_is_predicted_into_the_turn_its_blinker_shows():
+    net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
+    lane = net.lanes[net.lane_index["A1B1_1"]]  # links right, straight, left at B1
+    dirs = {d: v for d, v in net.lane_links[lane.id]}
+    assert net.next_lane(lane.id, 0).id == dirs["s"]
+    assert net.next_lane(lane.id, 1).id == dirs["r"]
+    assert net.next_lane(lane.id, 2).id == dirs["l"]
+    assert net.next_lane(lane.id, 3) is None  # hazard lights: no turn shown
+    only = net.lane_links[dirs["l"]]  # an internal lane: its one link, whatever blinks
+    assert len(only) == 1 and net.next_lane(dirs["l"], 1).id == only[0][1]
+    v, pos = 12.0, float(lane.s[-1]) - 3.0  # 3 m before the stop line, 18 m to go
+    seg = lane.shape[-1] - lane.shape[-2]
+    fwd = seg / np.linalg.norm(seg)
+    straight = lane_velocity(net, 1.5, lane.id, pos, v, (0.0, 0.0), 0)
+    left = lane_velocity(net, 1.5, lane.id, pos, v, (0.0, 0.0), 2)
+    right = lane_velocity(net, 1.5, lane.id, pos, v, (0.0, 0.0), 1)
+    for got in (straight, left, right):
+        assert np.hypot(*got) == pytest.approx(v)
+
+    def side(u):  # > 0: to the left of the lane's direction
+        return fwd[0] * u[1] - fwd[1] * u[0]
+
+    assert abs(side(straight)) < 0.05 * v
+    assert side(left) > 0.2 * v and side(right) < -0.2 * v
 
 
 class _FakeSumo:
