@@ -39,6 +39,22 @@ CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
 RED = ("r", "u")
 
 
+def lane_level(net: NetworkGeometry, lane: Any, on_route: bool, best: dict[str, float],
+               leave: bool) -> float:
+    """``lane_ok`` of a Scene lane (``LaneGeom``): its level in ``best``
+    (:func:`best_lane_ok`); a route junction's internal lane the level of the lane it
+    leads to (fokr_bs_demo at 0.1 s: the one into a lane to leave stayed a route lane, and
+    the ego stood just past it for 23 s, every motion leaving it for the lane to leave);
+    else ``LANE_ROUTE`` on the route (``on_route``), ``LANE_LEAVE`` for a lane to leave
+    (``leave``), 0."""
+    lvl = best.get(lane.id)
+    if lvl is None and lane.internal and on_route:
+        lvl = best.get(net.exit_lane(lane.id) or "")
+    if lvl is not None:
+        return lvl
+    return LANE_ROUTE if on_route else LANE_LEAVE if leave else 0.0
+
+
 def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
     """Lane id -> ``lane_ok`` level for the lanes of the ego's current (or, on a junction,
     next) edge from ``vehicle.getBestLanes``.

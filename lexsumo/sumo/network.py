@@ -349,6 +349,17 @@ class NetworkGeometry:
         k = self.lane_index.get(links[0][1])
         return None if k is None else self.lanes[k]
 
+    def exit_lane(self, lane_id: str) -> str | None:
+        """The normal lane an internal lane's chain leads to (None if unknown)."""
+        for _ in range(8):
+            links = self.lane_links.get(lane_id)
+            if not links:
+                return None
+            lane_id = links[0][1]
+            if not lane_id.startswith(":"):
+                return lane_id
+        return None
+
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""
         best, best_turn = None, math.inf

@@ -28,9 +28,7 @@ import numpy as np
 from lexsumo.driving.scene import (
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
-    LANE_LEAVE,
     LANE_POINTS,
-    LANE_ROUTE,
     MAX_AGENTS,
     MAX_AREAS,
     MAX_LANES,
@@ -250,9 +248,8 @@ class Perception:
             # junction shape): widened, so a turn's polyline kinks do not make every
             # motion from standstill leave the drivable area
             c["width"][row] = lane.width + (JUNCTION_WIDEN if lane.internal else 0.0)
-            c["ok"][row] = best.get(lane.id, LANE_ROUTE if idx[k] in self.ok_lanes
-                                    else LANE_LEAVE if lane.edge in ahead or lane.id in own
-                                    else 0.0)
+            c["ok"][row] = lanegraph.lane_level(self.net, lane, idx[k] in self.ok_lanes, best,
+                                                lane.edge in ahead or lane.id in own)
             c["speed"][row] = min(lane.speed, self.v_sight)
             c["mask"][row] = True
             c["ids"].append(lane.id)

@@ -1,5 +1,6 @@
 """Scene inputs from SUMO's lane graph without a running simulation: which lanes of the
-current edge are drivable (lane-change reserves) and the radius of split junction turns."""
+current edge are drivable (lane-change reserves), the level of a junction lane and the
+radius of split junction turns."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from lexsumo.driving.scene import A_LAT_COMFORT
+from lexsumo.driving.scene import A_LAT_COMFORT, LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 from lexsumo.sumo import lanes
 from lexsumo.sumo.network import load_network
 
@@ -108,3 +109,18 @@ def test_own_continuations_only_off_the_route():
     assert via in lanes.own_continuations(net, cur, {cur: LANE_LEAVE})
     assert lanes.own_continuations(net, cur, {cur: LANE_ROUTE}) == set()
     assert lanes.own_continuations(net, via, {}) == set()  # on a junction already
+
+
+def test_a_route_junction_lane_has_the_level_of_the_lane_it_leads_to():
+    net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
+    via = dict(net.lane_links["A1B1_1"])["s"]  # the straight internal lane at B1
+    out = net.exit_lane(via)
+    assert out is not None and not out.startswith(":") and out.startswith("B1")
+    lane = net.lanes[net.lane_index[via]]
+    # into a lane to leave: a lane to leave too, not a route lane one could stand in
+    assert lanes.lane_level(net, lane, True, {out: LANE_LEAVE}, False) == LANE_LEAVE
+    assert lanes.lane_level(net, lane, True, {}, False) == LANE_ROUTE  # nothing known
+    assert lanes.lane_level(net, lane, False, {out: LANE_LEAVE}, False) == 0.0  # off route
+    normal = net.lanes[net.lane_index["A1B1_1"]]
+    assert lanes.lane_level(net, normal, True, {"A1B1_1": LANE_USABLE}, False) == LANE_USABLE
+    assert lanes.lane_level(net, normal, False, {}, True) == LANE_LEAVE
