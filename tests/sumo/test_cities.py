@@ -84,11 +84,12 @@ def test_planner_meets_the_city_targets(network, begin, duration, tmp_path):
 
 
 @pytest.mark.sumo
-def test_standstill_recovery_drives_out_of_a_roundabout_exit(tmp_path):
+def test_the_roundabout_exit_that_stopped_the_ego_at_1s_is_driven(tmp_path):
     # at 1 s steps ego 1 stopped at an angle in an exit, where every motion left lane
     # centering's band and standing violated only progress: it stood 19 s, then swerved
-    # off the road when a car came up behind (0.72x SUMO's distance, 33 % off the road);
-    # the standstill recovery widens centering after 2 s and the ego drives on
+    # off the road when a car came up behind (0.72x SUMO's distance, 33 % off the road).
+    # The standstill recovery drove it out (stop 19); since stop 22 (turning cars
+    # predicted into their turn) it no longer stops there
     case = {"network": "roundabout", "step": 1.0, "ego": 1,
             "begin": cities.OWN["roundabout"] + 20.0, "duration": 40.0}
     row = cities.run_pair(case, tmp_path)
@@ -97,7 +98,20 @@ def test_standstill_recovery_drives_out_of_a_roundabout_exit(tmp_path):
     assert row["distance_ratio"] >= cities.TARGETS["distance_ratio"], figures
     assert p["offroad_share"] <= cities.TARGETS["offroad_share"], figures
     assert p["collisions"] == 0, figures
-    steps = pd.read_parquet(tmp_path / "roundabout_1_1" / "planner" / "steps.parquet")
+
+
+@pytest.mark.sumo
+def test_standstill_recovery_acts_at_a_long_stop_and_is_released(tmp_path):
+    # the junction's ego 0 at 1 s waits at its red light long enough for the recovery to
+    # widen lane centring; it is released once the ego drives centred again
+    case = {"network": "junction", "step": 1.0, "ego": 0,
+            "begin": cities.OWN["junction"], "duration": 60.0}
+    row = cities.run_pair(case, tmp_path)
+    p, figures = row["planner"], cities._line(row)
+    assert row["distance_ratio"] >= cities.TARGETS["distance_ratio"], figures
+    assert p["offroad_share"] <= cities.TARGETS["offroad_share"], figures
+    assert p["collisions"] == 0, figures
+    steps = pd.read_parquet(tmp_path / "junction_1_0" / "planner" / "steps.parquet")
     assert (steps["center_slack"] > 0).any(), "the recovery did not act"
     assert steps["center_slack"].iloc[-1] == 0.0  # released once driving centred again
     dt = row["step_length"]
