@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from typing import Any
 
 # subcommand -> module exposing add_parser(subparsers); each sets ``func(args) -> int``
@@ -54,6 +55,8 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2, one line)
         return int(exc.code or 0)
     args.sumo_args = extra
+    # a warning is one line naming the command, not Python's file:line and source line
+    warnings.formatwarning = lambda msg, *_a, **_k: f"lexsumo {args.command}: warning: {msg}\n"
     try:
         if extra and args.command != "run":
             raise ValueError("SUMO options after -- only apply to lexsumo run")

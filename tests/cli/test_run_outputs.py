@@ -98,3 +98,19 @@ def test_scenario_names_stay_inside_the_output_root(tmp_path: Path, capsys,
     made = sorted(str(q.relative_to(tmp_path)) for q in tmp_path.rglob("run.json"))
     assert made == ["runs/abs/run.json", "runs/x/run.json"], made
     assert not Path("/abs").exists() and not (tmp_path.parent.parent / "x").exists()
+
+
+def test_a_warning_is_one_line_naming_the_command(tmp_path: Path) -> None:
+    # Python's default format added the file:line and the source line of the warn call
+    import subprocess
+    import sys
+
+    cfg = _cfg(tmp_path)
+    proc = subprocess.run(
+        [sys.executable, "-m", "lexsumo.cli.main", "run", "-c", str(cfg), "--ego", "car",
+         "--method", "sumo", "--duration", "1", "--out", str(tmp_path / "o"), "--",
+         "--step-length", "0.3"], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if "neither a multiple" in ln]
+    assert len(lines) == 1 and lines[0].startswith("lexsumo run: warning: SUMO step 0.3 s")
+    assert "RuntimeWarning" not in proc.stderr and ".py:" not in proc.stderr
