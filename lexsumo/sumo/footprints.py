@@ -77,7 +77,7 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     vehicle on a curved or angled lane beside the ego is predicted along its lane, not
     along its momentary heading across the ego's path (as a bus on the lane merging
     beside the ego at fkk_in's red light was). Beyond its lane's end the path goes on
-    over the lanes it drives onto (:meth:`NetworkGeometry.next_lane`, chosen by its
+    over the lanes it drives onto (:meth:`NetworkGeometry.path_ahead`, chosen by its
     blinker ``signals``), so a car turning at a junction is predicted into its turn, not
     straight ahead across the junction (grid6 at 1 s: a car turning off beside the
     ego's own turn was predicted into it, and the ego braked off its lane). Its
@@ -91,7 +91,7 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
     d = speed * horizon
     s0, s1 = min(pos, sl[-1]), pos + d
     if s1 > sl[-1]:
-        shape, sl = _path_ahead(net, lane, signals, s1)
+        shape, sl = net.path_ahead(lane_id, signals)
 
     def at(q: float) -> np.ndarray:
         if q <= sl[-1]:
@@ -110,23 +110,3 @@ def lane_velocity(net: Any, horizon: float, lane_id: str, pos: float | None, spe
         return heading_vel
     return speed * cx / n, speed * cy / n
 
-
-def _path_ahead(net: Any, lane: Any, signals: int, reach: float
-                ) -> tuple[np.ndarray, np.ndarray]:
-    """``(xy (K, 2), s (K,))``: ``lane``'s shape and then the lanes a vehicle on it drives
-    onto (at most 3) until the path is ``reach`` m long or unknown."""
-    shapes, total, cur = [lane.shape], lane.length, lane
-    for _ in range(3):
-        nxt = net.next_lane(cur.id, signals) if total < reach else None
-        if nxt is None:
-            break
-        total += float(np.hypot(*(nxt.shape[0] - shapes[-1][-1]))) + nxt.length
-        shapes.append(nxt.shape)
-        cur = nxt
-    if len(shapes) == 1:
-        return lane.shape, lane.s
-    xy = np.concatenate(shapes)
-    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
-    keep = np.concatenate([[True], seg > 1e-6])
-    xy = xy[keep]
-    return xy, np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from lexsumo.driving.scene import A_LAT_COMFORT
-from lexsumo.sumo.polyline import _point_seg_dist
+from lexsumo.sumo.polyline import _point_seg_dist, arc_lengths, join
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
@@ -80,8 +80,7 @@ class NetworkGeometry:
         self.via_from: dict[str, set[str]] = {}  # internal lane -> normal lanes feeding it
         self.lane_vias: dict[str, set[str]] = {}  # normal lane -> first internal lanes it feeds
         self.lane_next_edges: dict[int, set[str]] = {}  # normal lane -> next normal edges
-        # lane -> its links [(SUMO direction s/l/r/t/L/R, next lane: the internal one or the
-        # edge's lane)]; an internal lane's one link to what follows it
+        # lane -> [(SUMO link direction s/l/r/t/L/R, next lane: internal, else the edge's)]
         self.lane_links: dict[str, list[tuple[str, str]]] = {}
         # junction id -> paved polygon (Q, 2) m world (``junction.getShape``, >= 3 points)
         self.junction_shapes: dict[str, np.ndarray] = {
@@ -332,33 +331,34 @@ class NetworkGeometry:
         return cache[key]
 
     def next_lane(self, lane_id: str, signals: int = 0) -> LaneGeom | None:
-        """The lane a vehicle on ``lane_id`` drives onto next: its only link, else the one
-        its blinker shows (``signals``: TraCI's VAR_SIGNALS bits, 0 right, 1 left; SUMO's
-        drivers blink 7 s before a turn), straight without one; None if unknown, or if
-        both blinkers are on or no link goes the shown way."""
-        links = self.lane_links.get(lane_id)
-        if not links:
-            return None
-        if len(links) > 1:
-            dirs = TURN_DIRS.get(signals & 3)
-            if dirs is None:
-                return None
-            links = sorted((lk for lk in links if lk[0] in dirs), key=lambda lk: dirs.index(lk[0]))
-            if not links:
-                return None
-        k = self.lane_index.get(links[0][1])
+        """The lane a vehicle on ``lane_id`` drives onto: its only link, else the one its
+        blinker ``signals`` shows (TURN_DIRS; SUMO's drivers blink 7 s before a turn); None
+        if unknown, both blinkers are on or no link goes the shown way."""
+        links = self.lane_links.get(lane_id) or []
+        if len(links) > 1:  # the links the blinker shows, in TURN_DIRS' order
+            links = [lk for d in TURN_DIRS.get(signals & 3, ()) for lk in links if lk[0] == d]
+        k = self.lane_index.get(links[0][1]) if links else None
         return None if k is None else self.lanes[k]
 
     def exit_lane(self, lane_id: str) -> str | None:
         """The normal lane an internal lane's chain leads to (None if unknown)."""
-        for _ in range(8):
-            links = self.lane_links.get(lane_id)
-            if not links:
-                return None
-            lane_id = links[0][1]
-            if not lane_id.startswith(":"):
-                return lane_id
-        return None
+        nxt = self.next_lane(lane_id)
+        while nxt is not None and nxt.internal:  # a chain ends at a normal lane
+            nxt = self.next_lane(nxt.id)
+        return None if nxt is None else nxt.id
+
+    def path_ahead(self, lane_id: str, signals: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """Centre line ``(xy (K, 2), s (K,))`` of ``lane_id`` + next_lane's (<= 3), cached."""
+        cache, key = self.__dict__.setdefault("_paths", {}), (lane_id, signals & 3)
+        if key not in cache:
+            lane = self.lanes[self.lane_index[lane_id]]
+            shapes, cur = [lane.shape], self.next_lane(lane_id, signals)
+            while cur is not None and len(shapes) < 4:
+                shapes.append(cur.shape)
+                cur = self.next_lane(cur.id, signals)
+            xy = join(shapes)
+            cache[key] = (lane.shape, lane.s) if len(shapes) == 1 else (xy, arc_lengths(xy))
+        return cache[key]
 
     def straightest_next(self, edge: str, vclass: str = "passenger") -> str | None:
         """Successor of ``edge`` usable by vclass with the smallest heading change."""

@@ -8,6 +8,18 @@ import math
 import numpy as np
 
 
+def arc_lengths(xy: np.ndarray) -> np.ndarray:
+    """Cumulative arc length ``(K,)`` m of a polyline ``xy (K, 2)``, 0 at its start."""
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+
+
+def join(pieces: list[np.ndarray]) -> np.ndarray:
+    """Polylines ``(K_i, 2)`` end to end as one ``(K, 2)``, repeated points dropped."""
+    xy = np.concatenate(pieces)
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 1e-6])
+    return xy[keep]
+
+
 def _point_seg_dist(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
     """Distance from ``p (2,)`` to segments ``seg (S, 4)`` -> ``(S,)``."""
     a, b = seg[:, :2], seg[:, 2:]

@@ -12,7 +12,7 @@ import numpy as np
 
 from lexsumo.driving.scene import A_LAT_COMFORT
 from lexsumo.sumo.network import NetworkGeometry
-from lexsumo.sumo.polyline import point_at, project
+from lexsumo.sumo.polyline import arc_lengths, join, point_at, project
 
 B_COMFORT = 2.5  # m/s², comfortable deceleration towards a lower limit ahead
 LOOKAHEAD = 80.0  # m of route ahead considered
@@ -66,13 +66,10 @@ class RoutePath:
             self.edge_spans.append((e, k, s0, s_end))
             self.edges.append(e)
             prev = e
-        xy = np.concatenate(pieces)
-        keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 1e-6])
-        xy = xy[keep]
+        xy = join(pieces)
         if len(xy) == 1:
             xy = np.vstack([xy, xy + [0.01, 0.0]])
-        self.xy = xy
-        self.s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+        self.xy, self.s = xy, arc_lengths(xy)
 
     def speed_profile(self, a_lat: float = A_LAT_COMFORT, b: float = B_COMFORT,
                       lookahead: float = LOOKAHEAD, ds: float = PROFILE_DS

@@ -69,8 +69,9 @@ def _fake_net(rng: np.random.Generator) -> SimpleNamespace:
         lanes.append(LaneGeom(f"e{i}_0", f"e{i}", 0, shape, s, 3.2, 13.9, float(s[-1]),
                               False, frozenset({"passenger"})))
     # no links: beyond a lane's end the prediction goes straight on (as the reference)
-    return SimpleNamespace(lanes=lanes, lane_index={ln.id: i for i, ln in enumerate(lanes)},
-                           next_lane=lambda lane_id, signals=0: None)
+    index = {ln.id: i for i, ln in enumerate(lanes)}
+    return SimpleNamespace(lanes=lanes, lane_index=index, path_ahead=lambda lane_id, signals=0:
+                           (lanes[index[lane_id]].shape, lanes[index[lane_id]].s))
 
 
 def test_lane_velocity_same_as_per_point():
