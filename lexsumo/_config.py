@@ -1,12 +1,28 @@
-"""Process-wide JAX configuration: lexsumo computes in float64 on the CPU.
+"""Process-wide JAX configuration: lexsumo computes in float64 on the CPU, with XLA's
+Eigen kernels single-threaded.
 
 Imported first by ``lexsumo/__init__.py`` so that every array lexsumo creates is
 float64 (λ up to 1e8 with N = 8 levels needs it; see ``rulebook.candidate``).
+
+Eigen single-threaded (``--xla_cpu_multi_thread_eigen=false`` added to ``XLA_FLAGS``
+unless the flag is already there): with XLA's intra-op thread pool, a reduction's
+summation order depends on the pool, so the same plan differed in the last bits between
+a ``lexsumo run`` and a batch worker (which always ran single-threaded) and, through the
+closed loop, whole runs differed (the wheel's A10KW at 1 s, ego 0, 40 s with lex-polish:
+0.60x against 1.13x SUMO's distance). Off, a plan depends only on its inputs. It costs
+nothing measurable: ``bench quality`` CPU per plan 21.3 / 122.4 ms (time-scale /
+lex-polish) with the pool, 18.5 / 119.9 without, one run each side by side (2026-12-17).
+The starts still run on ``planner.threads`` threads. It must be set before JAX's CPU
+backend starts, so a process that computed with JAX before importing lexsumo keeps the
+pool.
 """
 
 import os
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
+EIGEN_FLAG = "--xla_cpu_multi_thread_eigen=false"
+if "xla_cpu_multi_thread_eigen" not in os.environ.get("XLA_FLAGS", ""):
+    os.environ["XLA_FLAGS"] = f"{os.environ.get('XLA_FLAGS', '')} {EIGEN_FLAG}".strip()
 
 import jax  # noqa: E402
 
