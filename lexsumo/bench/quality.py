@@ -54,6 +54,7 @@ VARIANTS: dict[str, tuple[str, int, bool, dict[str, Any]]] = {
     "weighted-sum": ("weighted-sum", 8, False, {}),
     "dws": ("dws", 8, False, {}),
     "lex-polish": ("lex-polish", 8, False, {}),
+    "lex-polish-violated": ("lex-polish", 8, False, {"polish_when": "violated"}),
     "time-scale+starts": ("time-scale", 8, True, {}),
     "lex-polish+starts": ("lex-polish", 8, True, {}),
 }

@@ -49,10 +49,13 @@ from lexsumo.core.lexstep import (
 from lexsumo.core.rulebook import RANK_TOL, select_best
 
 __all__ = ["POLISH_OPTIONS", "PolishConfig", "polish", "polish_best", "polish_merge",
-           "polish_pick"]
+           "polish_needed", "polish_pick"]
 
 #: solver options of method "lex-polish" on top of time-scale's
-POLISH_OPTIONS = ("polish_iters", "polish_ls", "polish_starts", "polish_rel")
+POLISH_OPTIONS = ("polish_iters", "polish_ls", "polish_starts", "polish_rel", "polish_when")
+#: ``polish_when``: "always", or "violated": only when the best start violates a level
+#: above the last (where the rank or an unavoidable violation's size is at stake)
+POLISH_WHEN = ("always", "violated")
 
 
 @dataclass(frozen=True)
@@ -76,6 +79,7 @@ class PolishConfig:
     gmin: float = 1e-7  # a level's gradient norm below this counts as zero
     r_max: float = 0.01  # restoration steps longer than this are dropped
     dedup: float = 1e-3  # starts closer than this (max norm) count as one
+    only_violated: bool = False  # polish_when = "violated"
 
 
 def polish(level_fn: Callable[[Any], Any], z0: Any, lo: Any, hi: Any,
@@ -180,11 +184,23 @@ def polish_config(n_levels: int, opts: dict[str, Any]) -> PolishConfig:
     for key, v in zip(POLISH_OPTIONS, kw.values(), strict=False):
         if not isinstance(v, int) or isinstance(v, bool) or v < 1:
             raise ValueError(f"option {key}: expected an integer >= 1, got {v!r}")
+    when = opts.get("polish_when", "always")
+    if when not in POLISH_WHEN:
+        raise ValueError(f"option polish_when: expected one of {', '.join(POLISH_WHEN)}, "
+                         f"got {when!r}")
     rel = opts.get("polish_rel", d.rel)
     if isinstance(rel, bool) or not isinstance(rel, int | float) or not 0 <= rel <= 0.1:
         raise ValueError(f"option polish_rel: expected a number in [0, 0.1], got {rel!r}")
     return PolishConfig(n_levels=n_levels, tol=float(opts.get("tol", RANK_TOL)),
-                        rel=float(rel), **kw)
+                        rel=float(rel), only_violated=when == "violated", **kw)
+
+
+def polish_needed(lv: Any, best: Any, cfg: PolishConfig) -> Any:
+    """Whether the starts with levels ``lv (K, N)`` and best row ``best`` are polished:
+    always, or (``only_violated``) when the best row violates a level above the last."""
+    if not cfg.only_violated:
+        return jnp.asarray(True)
+    return jnp.any(lv[best, :-1] > cfg.tol)
 
 
 def _distinct_best(lv: Any, f: Any, z: Any, m: int, tol: float, dedup: float) -> Any:
@@ -219,8 +235,14 @@ def polish_best(out: dict[str, Any], level_fn: Callable[[Any], Any], off: Any, s
     """
     cfg = polish_config(out["lv"].shape[1], opts)
     rows, zs = polish_pick(out, off, scl, opts)
-    zp = lax.map(lambda z: polish(level_fn, z, zlo, zhi, cfg), zs)
-    return polish_merge(out, rows, zp, level_fn, off, scl, zlo, zhi, opts, rb, data)
+
+    def run(_: Any) -> dict[str, Any]:
+        zp = lax.map(lambda z: polish(level_fn, z, zlo, zhi, cfg), zs)
+        return polish_merge(out, rows, zp, level_fn, off, scl, zlo, zhi, opts, rb, data)
+
+    if not cfg.only_violated:
+        return run(None)
+    return lax.cond(polish_needed(out["lv"], out["best"], cfg), run, lambda _: dict(out), None)
 
 
 def polish_pick(out: dict[str, Any], off: Any, scl: Any, opts: dict[str, Any]

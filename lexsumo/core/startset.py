@@ -20,7 +20,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lexsumo.core.polish import polish, polish_config, polish_merge, polish_pick
+from lexsumo.core.polish import polish, polish_config, polish_merge, polish_needed, polish_pick
 from lexsumo.core.rulebook import select_best
 
 __all__ = ["StartSplit", "keep_better_starts", "start_points"]
@@ -86,12 +86,18 @@ class StartSplit:
             self._pick = jax.jit(self._pick_rows)
             self._polish = jax.jit(self._polish_row)
             self._merge = jax.jit(self._merge_rows)
+            self._select = jax.jit(self._select_best)
         else:
             self._finish = jax.jit(solver._finish)
 
     def _pick_rows(self, out: dict[str, Any], lo: Any, hi: Any, data: Any) -> Any:
         off, scl, *_ = self.solver._frame(lo, hi, data)
         return polish_pick(out, off, scl, self.solver.opts)
+
+    def _select_best(self, out: dict[str, Any]) -> tuple[Any, Any]:
+        s = self.solver
+        best = select_best(out["lv"], out["f"], s.tol)
+        return best, polish_needed(out["lv"], best, polish_config(s.rb.n_levels, s.opts))
 
     def _polish_row(self, z: Any, lo: Any, hi: Any, data: Any) -> Any:
         s = self.solver
@@ -115,6 +121,9 @@ class StartSplit:
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         if s.method != "lex-polish":
             return jax.device_get(self._finish(out, lo, hi, data))
+        best, need = self._select(out)
+        if not bool(need):  # polish_when = "violated" and nothing above the last is
+            return {**out, "best": np.asarray(best)}
         rows, zs = self._pick(out, lo, hi, data)
         futs = [_pool(s.threads).submit(lambda z: self._polish(z, lo, hi, data), z)
                 for z in np.asarray(zs)]

@@ -133,6 +133,27 @@ def test_polish_never_worse_than_its_input(seed: int) -> None:
     assert np.any(out != inp) or np.all(z == np.asarray(z0))  # moved only if it gained
 
 
+@pytest.mark.parametrize("threads", [1, 2])
+def test_polish_when_violated_polishes_only_a_violated_higher_level(
+        hinge_rb: lx.Rulebook, threads: int) -> None:
+    """polish_when = "violated": where the best start satisfies every level above the last
+    (hinge: time-scale's end point is inside the half-plane) the result is time-scale's,
+    unpolished; where one is violated (an unavoidable top rule) it is the full polish's.
+    The same on one thread and with the starts split over two."""
+    kw = {"bounds": BOX, "starts": 4, "threads": threads, **OPTS}
+    ts = lx.solve(hinge_rb, X0, method="time-scale", **kw)
+    lazy = lx.solve(hinge_rb, X0, method="lex-polish", polish_when="violated", **kw)
+    assert ts.violations[0] <= lx.RANK_TOL
+    np.testing.assert_array_equal(lazy.x, ts.x)
+    assert lazy.violations[1] > 6.75 + 1e-3  # not polished
+    rb = lx.Rulebook([lx.Rule("top", lambda x: (x[0] - 2.0) ** 2 + 1.0),
+                      lx.Rule("low", lambda x: jnp.sum(x**2))])
+    full = lx.solve(rb, X0, method="lex-polish", **kw)
+    lazy = lx.solve(rb, X0, method="lex-polish", polish_when="violated", **kw)
+    np.testing.assert_array_equal(lazy.x, full.x)
+    assert lazy.violations[1] < lx.solve(rb, X0, method="time-scale", **kw).violations[1]
+
+
 def test_polish_options_validated(hinge_rb: lx.Rulebook) -> None:
     with pytest.raises(ValueError, match="polish_iters"):
         lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_iters=0)
@@ -140,5 +161,8 @@ def test_polish_options_validated(hinge_rb: lx.Rulebook) -> None:
         lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_starts=0)
     with pytest.raises(ValueError, match="polish_rel"):
         lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_rel=-1.0)
+    with pytest.raises(ValueError, match="option polish_when: expected one of always, "
+                                         "violated, got 'never'"):
+        lx.solve(hinge_rb, X0, method="lex-polish", bounds=BOX, polish_when="never")
     with pytest.raises(ValueError, match="unknown option"):
         lx.solve(hinge_rb, X0, method="time-scale", bounds=BOX, polish_iters=3)
