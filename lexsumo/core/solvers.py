@@ -55,7 +55,7 @@ import numpy as np
 
 from lexsumo.core.descent import descend
 from lexsumo.core.options import METHODS, OPTIONS, check_options, descent_config
-from lexsumo.core.polish import polish_best
+from lexsumo.core.polish import polish_best, polish_config
 from lexsumo.core.rulebook import RANK_TOL, Rulebook, rank_of_levels, select_best
 from lexsumo.core.startset import StartSplit, keep_better_starts, start_points
 
@@ -176,7 +176,10 @@ class Solver:
         # starts split over threads (one jitted solve of its rows each, run concurrently:
         # XLA releases the GIL); 1 = every start in the one jitted call
         self.threads = min(int(threads), self.starts) if self._fn is not None else 1
-        self._split = StartSplit(self) if self.threads > 1 else None
+        # lex-polish with polish_when = "violated" too (on one thread): its polish is then
+        # a call of its own, run (and compiled, at the first solve) only where needed
+        lazy = method == "lex-polish" and polish_config(rb.n_levels, self.opts).only_violated
+        self._split = StartSplit(self) if self.threads > 1 or lazy else None
 
     def _frame(self, lo: Any, hi: Any, data: Any) -> tuple[Any, ...]:
         """``(off, scl, zlo, zhi, level_fn)``: the descent runs in box-scaled coordinates

@@ -87,6 +87,7 @@ class StartSplit:
             self._polish = jax.jit(self._polish_row)
             self._merge = jax.jit(self._merge_rows)
             self._select = jax.jit(self._select_best)
+            self._warm = False
         else:
             self._finish = jax.jit(solver._finish)
 
@@ -122,10 +123,12 @@ class StartSplit:
         if s.method != "lex-polish":
             return jax.device_get(self._finish(out, lo, hi, data))
         best, need = self._select(out)
-        if not bool(need):  # polish_when = "violated" and nothing above the last is
+        if not bool(need) and self._warm:  # polish_when = "violated", none is
             return {**out, "best": np.asarray(best)}
         rows, zs = self._pick(out, lo, hi, data)
         futs = [_pool(s.threads).submit(lambda z: self._polish(z, lo, hi, data), z)
                 for z in np.asarray(zs)]
         zp = np.stack([np.asarray(f.result()) for f in futs])
-        return jax.device_get(self._merge(out, rows, zp, lo, hi, data))
+        polished = jax.device_get(self._merge(out, rows, zp, lo, hi, data))
+        self._warm = True  # the first solve polishes (compiles) even where not needed
+        return polished if bool(need) else {**out, "best": np.asarray(best)}
