@@ -9,10 +9,12 @@ unless the flag is already there): with XLA's intra-op thread pool, a reduction'
 summation order depends on the pool, so the same plan differed in the last bits between
 a ``lexsumo run`` and a batch worker (which always ran single-threaded) and, through the
 closed loop, whole runs differed (the wheel's A10KW at 1 s, ego 0, 40 s with lex-polish:
-0.60x against 1.13x SUMO's distance). Off, a plan depends only on its inputs. It costs
-nothing measurable: ``bench quality`` CPU per plan 21.3 / 122.4 ms (time-scale /
-lex-polish) with the pool, 18.5 / 119.9 without, one run each side by side (2026-12-17).
-The starts still run on ``planner.threads`` threads. It must be set before JAX's CPU
+0.60x against 1.13x SUMO's distance). Off, a plan depends only on its inputs. Cost
+(2026-12-17, side by side): ``bench quality`` CPU per plan 21.3 / 122.4 ms (time-scale /
+lex-polish) with the pool, 18.5 / 119.9 without; in the closed loop the pool's second
+core sped the plans up: infeasible jaywalker, time-scale, 3 alternating rounds, 23.6-27.3x
+real time with it, 21.6-25.0x without (plan 11.1-13.3 against 12.8-14.9 ms); the ``sumo``
+method the same within noise. The starts still run on ``planner.threads`` threads. It must be set before JAX's CPU
 backend starts, so a process that computed with JAX before importing lexsumo keeps the
 pool.
 """
