@@ -14,9 +14,9 @@ closed loop, whole runs differed (the wheel's A10KW at 1 s, ego 0, 40 s with lex
 lex-polish) with the pool, 18.5 / 119.9 without; in the closed loop the pool's second
 core sped the plans up: infeasible jaywalker, time-scale, 3 alternating rounds, 23.6-27.3x
 real time with it, 21.6-25.0x without (plan 11.1-13.3 against 12.8-14.9 ms); the ``sumo``
-method the same within noise. The starts still run on ``planner.threads`` threads. It must be set before JAX's CPU
-backend starts, so a process that computed with JAX before importing lexsumo keeps the
-pool.
+method the same within noise. The starts still run on ``planner.threads`` threads. It
+must be set before JAX's CPU backend starts, so a process that computed with JAX before
+importing lexsumo keeps the pool.
 """
 
 import os
