@@ -123,12 +123,13 @@ class StartSplit:
         if s.method != "lex-polish":
             return jax.device_get(self._finish(out, lo, hi, data))
         best, need = self._select(out)
-        if not bool(need) and self._warm:  # polish_when = "violated", none is
-            return {**out, "best": np.asarray(best)}
+        plain = {**out, "best": np.asarray(best)}  # unpolished (polish_when = "violated")
+        if not bool(need) and self._warm:
+            return plain
         rows, zs = self._pick(out, lo, hi, data)
         futs = [_pool(s.threads).submit(lambda z: self._polish(z, lo, hi, data), z)
                 for z in np.asarray(zs)]
         zp = np.stack([np.asarray(f.result()) for f in futs])
         polished = jax.device_get(self._merge(out, rows, zp, lo, hi, data))
         self._warm = True  # the first solve polishes (compiles) even where not needed
-        return polished if bool(need) else {**out, "best": np.asarray(best)}
+        return polished if bool(need) else plain

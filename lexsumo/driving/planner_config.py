@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo._config import EIGEN_FLAG
 from lexsumo.core.solvers import METHODS, OPTIONS
 from lexsumo.driving.dynamics import VehicleParams
 from lexsumo.driving.rules.driving import PAPER_RULES
@@ -59,7 +60,7 @@ SINGLE_THREAD_ENV = {
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
     "MKL_NUM_THREADS": "1",
-    "XLA_FLAGS": "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1",
+    "XLA_FLAGS": f"{EIGEN_FLAG} intra_op_parallelism_threads=1",
     THREADS_ENV: "1",
 }
 
