@@ -232,3 +232,47 @@ def test_drivable_margin_counts_a_corner_on_the_marking_as_inside():
         assert float(marking(beyond, t, scene)) > 0.0
     with pytest.raises(ValueError, match="margin"):
         get_rule("drivable_area", margin=-0.1)
+
+
+def test_safe_distance_is_krauss_gap_behind_a_faster_leader():
+    # fokr_bs_demo's takeover: ego 10.8 m/s, 11.1 m behind a car at 13.15 m/s. The headway
+    # alone (1 + 10.8 m) is short, but the leader pulls away: Krauss's safe gap
+    # tau v + (v² - v_a²) / (2 b) is 4.55 m, so the rule holds; an equally fast or slower
+    # leader at that gap violates it, and no leader may be closer than d_min
+    sd = _rule("safe_distance")
+    st, t = _straight(10.8)
+
+    def lead(gap: float, v_a: float) -> object:
+        car = {"xy": (gap + 4.5, 0.0), "vel": (v_a, 0.0), "heading": 0.0, "length": 4.5,
+               "width": 1.8, "mass": 1500.0, "kind": KIND_VEHICLE}
+        return make_scene(_lanes(), [car], (60, 0), 10.8)
+
+    assert float(sd(st, t, lead(11.1, 13.15))) == 0.0
+    assert float(sd(st, t, lead(11.1, 10.8))) > 0.0
+    assert float(sd(st, t, lead(11.1, 8.0))) > float(sd(st, t, lead(11.1, 10.8)))
+    assert float(sd(st, t, lead(0.3, 13.15))) > 0.0  # d_min still binds
+
+
+def test_passing_safety_relaxes_only_cars_passing_from_behind_beside():
+    # fokr_bs_demo's 2.5 m lanes: a car passes the standing ego 0.4 m beside it (capsule
+    # clearance), inside safety_veh (0.5 m) but outside passing_safety (0.2 m)
+    plain = _rule("avoid_collision", footprint="capsule")
+    rule = _rule("avoid_collision", footprint="capsule", passing_safety=0.2)
+    stand, t = _straight(0.0)
+    drive, _ = _straight(10.0)
+
+    def car(x: float, y: float, v: float) -> object:
+        a = {"xy": (x, y), "vel": (v, 0.0), "heading": 0.0, "length": 4.5, "width": 1.8,
+             "mass": 1500.0, "kind": KIND_VEHICLE}
+        return make_scene(_lanes(), [a], (60, 0), 0.0)
+
+    passer = car(-8.0, -2.2, 10.6)
+    assert float(plain(stand, t, passer)) > 0.0
+    assert float(rule(stand, t, passer)) == 0.0
+    # the ego passing a standing car beside it keeps the full margin; so does a car from
+    # behind in the ego's own corridor (a rear-end), and a real overlap counts in any case
+    assert float(rule(drive, t, car(8.0, -2.2, 0.0))) > 0.0
+    assert float(rule(stand, t, car(-8.0, 0.0, 10.6))) > 0.0
+    assert float(rule(stand, t, car(-8.0, -1.9, 10.6))) > 0.0
+    with pytest.raises(ValueError, match="passing_safety"):
+        _rule("avoid_collision", passing_safety=-1.0)

@@ -62,6 +62,7 @@ def avoid_collision(
     ego_mass: float = 1500.0,
     footprint: str = "discs",
     lane_type: bool = False,
+    passing_safety: float | None = None,
 ) -> RuleFn:
     """Kinetic-energy transfer times squared penetration into (footprint + safety distance).
 
@@ -81,7 +82,12 @@ def avoid_collision(
     discs by one capsule per body (radius w/2, :func:`capsule_layout`), which never
     inflates a long vehicle beyond its width (three discs make a 12.5 x 2.4 m bus 4.8 m
     wide); ``lane_type=True`` takes a pedestrian's road/sidewalk status from
-    ``scene.agent_on_road`` (SUMO's lane type) where it is known (>= 0).
+    ``scene.agent_on_road`` (SUMO's lane type) where it is known (>= 0);
+    ``passing_safety`` m replaces ``safety_veh`` for a vehicle that at t = 0 is behind the
+    ego's centre, beside its corridor (``|y| > (w_e + w_a) / 2``) and drives its way: a
+    car passing in the next lane keeps its own clearance (fokr_bs_demo's 2.5 m lanes: one
+    passing 0.43 m beside the standing ego made every motion a collision, and the plan
+    fled off the road).
     """
     if footprint not in ("discs", "capsule"):
         raise ValueError(f"footprint: expected 'discs' or 'capsule', got {footprint!r}")
@@ -89,6 +95,8 @@ def avoid_collision(
     _positive("safety_ped_off_road", safety_ped_off_road, True)
     _positive("off_road_margin", off_road_margin, True)
     _positive("safety_veh", safety_veh, True)
+    if passing_safety is not None:
+        _positive("passing_safety", passing_safety, True)
     _positive("v_floor", v_floor)
     if int(n_discs) < 1 or int(agent_discs) < 1:
         raise ValueError(f"n_discs/agent_discs: expected >= 1, got {n_discs}/{agent_discs}")
@@ -106,7 +114,13 @@ def avoid_collision(
             known = scene.agent_on_road[None, :] >= 0
             on_road = jnp.where(known, scene.agent_on_road[None, :] > 0.5, on_road)
         ped = (scene.agent_kind == KIND_PEDESTRIAN)[None, :]
-        safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), safety_veh)
+        veh = safety_veh
+        if passing_safety is not None:
+            beside = jnp.abs(scene.agent_xy[:, 1]) > 0.5 * (ego_width + scene.agent_width)
+            passing = ((scene.agent_xy[:, 0] < 0.0) & beside
+                       & (jnp.cos(scene.agent_heading) > 0.0))[None, :]
+            veh = jnp.where(passing, passing_safety, safety_veh)
+        safety = jnp.where(ped, jnp.where(on_road, safety_ped, safety_ped_off_road), veh)
         m_eff = ego_mass * scene.agent_mass / (ego_mass + scene.agent_mass)
         out = {"m_eff": m_eff}
         if footprint == "capsule":

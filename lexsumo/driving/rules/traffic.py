@@ -132,8 +132,10 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         sel = inside & same_way & fx["veh"][None]
         v = states[:, 3:4]
         v_a = jnp.maximum(0.0, c * scene.agent_vel[None, :, 0] + s * scene.agent_vel[None, :, 1])
-        brake = inv * jnp.maximum(0.0, v * v - v_a * v_a)
-        g = jnp.maximum(0.0, d_min + headway * v + brake - gap)
+        # Krauss's safe gap: the braking-distance difference is negative behind a faster
+        # leader (it pulls away), the requirement never below d_min
+        need = jnp.maximum(0.0, headway * v + inv * (v * v - v_a * v_a))
+        g = jnp.maximum(0.0, d_min + need - gap)
         return jnp.sum(jnp.where(sel, g * g, 0.0))
 
     return split_rule(core, fixed)
@@ -223,7 +225,8 @@ def progress_rate(margin: float = 1.0) -> RuleFn:
 
 #: the traffic rulebook (docs/RULES.md), most important first: rule tables
 TRAFFIC_RULEBOOK: tuple[dict[str, Any], ...] = (
-    {"name": "avoid_collision", "footprint": "capsule", "lane_type": True},
+    {"name": "avoid_collision", "footprint": "capsule", "lane_type": True,
+     "passing_safety": 0.2},
     # exact corner distances (curves); the junction polygons (areas=True) are not on by
     # default: the ego stood at rank 8 off its lane inside one (docs/RULES.md)
     # margin: a corner on the lane marking is inside (bs3d at 0.5 s: stopped 19 deg off
