@@ -83,11 +83,11 @@ def avoid_collision(
     inflates a long vehicle beyond its width (three discs make a 12.5 x 2.4 m bus 4.8 m
     wide); ``lane_type=True`` takes a pedestrian's road/sidewalk status from
     ``scene.agent_on_road`` (SUMO's lane type) where it is known (>= 0);
-    ``passing_safety`` m replaces ``safety_veh`` for a vehicle that at t = 0 is behind the
-    ego's centre, beside its corridor (``|y| > (w_e + w_a) / 2``) and drives its way: a
-    car passing in the next lane keeps its own clearance (fokr_bs_demo's 2.5 m lanes: one
-    passing 0.43 m beside the standing ego made every motion a collision, and the plan
-    fled off the road).
+    ``passing_safety`` m replaces ``safety_veh`` for a vehicle that at t = 0 (local frame:
+    the ego at the origin, heading +x) is behind the ego's centre, beside its corridor
+    (``|y| > (w_e + w_a) / 2``) and drives its way: a car passing in the next lane keeps
+    its own clearance (fokr_bs_demo's 2.5 m lanes: one passing 0.43 m beside the standing
+    ego made every motion a collision, and the plan fled off the road).
     """
     if footprint not in ("discs", "capsule"):
         raise ValueError(f"footprint: expected 'discs' or 'capsule', got {footprint!r}")
