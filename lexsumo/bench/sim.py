@@ -36,7 +36,7 @@ CASES = [
     ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0, None),
     ("jaywalker_infeasible", "time-scale", 5, 12.0, 6.0, 1),
     ("jaywalker_infeasible", "sumo", 1, 12.0, 6.0, None),
-    ("jaywalker_infeasible", "lex-polish", 5, 12.0, None, None),  # recommended for -c runs
+    ("jaywalker_infeasible", "lex-polish", 5, 12.0, None, None),  # best bench quality
     ("jaywalker_feasible", "central-path", 5, 10.0, None, None),
     ("post_overtake", "dws", 5, 10.0, None, None),
     ("arterial_traffic", "time-scale", 5, 80.0, 30.0, None),
