@@ -76,7 +76,8 @@ def _pool(threads: int) -> ThreadPoolExecutor:
 
 class StartSplit:
     """``split(x0, lo, hi, data, seed) -> out`` (host arrays, as the one-call solve's)
-    for a descent ``Solver`` with ``threads > 1``."""
+    for a descent ``Solver`` with ``threads > 1``, or lex-polish with ``polish_when =
+    "violated"`` (its polish a call of its own, run only where needed)."""
 
     def __init__(self, solver: Any) -> None:
         self.solver = solver
@@ -86,6 +87,7 @@ class StartSplit:
             self._pick = jax.jit(self._pick_rows)
             self._polish = jax.jit(self._polish_row)
             self._merge = jax.jit(self._merge_rows)
+            self._cfg = polish_config(solver.rb.n_levels, solver.opts)
             self._select = jax.jit(self._select_best)
             self._warm = False
         else:
@@ -98,12 +100,12 @@ class StartSplit:
     def _select_best(self, out: dict[str, Any]) -> tuple[Any, Any]:
         s = self.solver
         best = select_best(out["lv"], out["f"], s.tol)
-        return best, polish_needed(out["lv"], best, polish_config(s.rb.n_levels, s.opts))
+        return best, polish_needed(out["lv"], best, self._cfg)
 
     def _polish_row(self, z: Any, lo: Any, hi: Any, data: Any) -> Any:
         s = self.solver
         _, _, zlo, zhi, level_fn = s._frame(lo, hi, data)
-        return polish(level_fn, z, zlo, zhi, polish_config(s.rb.n_levels, s.opts))
+        return polish(level_fn, z, zlo, zhi, self._cfg)
 
     def _merge_rows(self, out: dict[str, Any], rows: Any, zp: Any, lo: Any, hi: Any,
                     data: Any) -> dict[str, Any]:
@@ -122,10 +124,12 @@ class StartSplit:
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         if s.method != "lex-polish":
             return jax.device_get(self._finish(out, lo, hi, data))
-        best, need = self._select(out)
-        plain = {**out, "best": np.asarray(best)}  # unpolished (polish_when = "violated")
-        if not bool(need) and self._warm:
-            return plain
+        plain, need = None, True
+        if self._cfg.only_violated:  # the unpolished result, kept where no polish is needed
+            best, need = self._select(out)
+            plain = {**out, "best": np.asarray(best)}
+            if not bool(need) and self._warm:
+                return plain
         rows, zs = self._pick(out, lo, hi, data)
         futs = [_pool(s.threads).submit(lambda z: self._polish(z, lo, hi, data), z)
                 for z in np.asarray(zs)]
