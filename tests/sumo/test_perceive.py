@@ -110,3 +110,33 @@ def test_junction_polygons_only_when_asked_for(red_approach):
     assert scene.area_mask.any()  # the junction of the red light ahead
     poly = scene.area_xy[int(np.argmax(scene.area_mask))]
     assert np.hypot(poly[:, 0], poly[:, 1]).min() < 60.0  # within the lane window
+
+
+def test_scene_reaches_past_a_junction_with_many_lanes(tmp_path, monkeypatch):
+    """fokr_bs_demo at 1 s, ego 0 at its takeover: a 3-lane approach, a junction with 5
+    route lanes and a 5-lane edge after it. The junction's lanes beyond its nearest three
+    give way to the edge after it, so the Scene reaches past the junction and the ego does
+    not brake before it (with all 8 rows taken by the approach and the junction the Scene
+    ended 15 m ahead and the second plan braked at 5.9 m/s² on a free road)."""
+    from lexsumo.bench import cities
+    from lexsumo.driving.planner import Planner
+    from lexsumo.run.api import run_sumocfg
+
+    begin = cities.GAMES["fokr_bs_demo"]
+    cfg = cities.make_config("fokr_bs_demo", 1.0, begin + 300.0, tmp_path / "run.sumocfg")
+    plans, plan = [], Planner.plan
+
+    def recording(self, scene):
+        p = plan(self, scene)
+        plans.append((scene, p))
+        return p
+
+    monkeypatch.setattr(Planner, "plan", recording)
+    run_sumocfg(cfg, ego="auto", begin=begin, duration=1.0, seed=cities.SEED,
+                out_dir=tmp_path / "out")
+    assert len(plans) >= 3  # the compile plan, then one every 0.5 s
+    for scene, p in plans[1:]:
+        lanes = scene.lane_mask & (scene.lane_ok > 0.5)
+        ahead = float(np.asarray(scene.lane_xy)[lanes][..., 0].max())
+        assert ahead > 20.0, ahead  # m ahead of the ego on a route lane (was 15 m)
+        assert p.u[0, 0] > -1.0, p.u  # no braking before the free junction
