@@ -21,16 +21,13 @@ pytestmark = pytest.mark.sumo
 # 0.75x (SUMO's driver drives 15.2 m/s on the 13.9 m/s road and turns right at 10 m/s,
 # 7 m/s² by the turn's radius; the ego keeps the limit and the curve_speed rule's
 # 3 m/s²), bs3d (0.2 s) 0.86x (SUMO's driver changed into the shorter queue): their floor
-# is 0.7x (no stall). Not here, because they miss a target: fokr_bs_demo at 1 s, 0.897x
-# (both stand in the same jam for 26 of the 40 s, SUMO's driver 7 m further in the next
-# lane); fokr_bs_demo at its own 0.05 s, 0.21x (inserted at 16.5 m/s on a 13.9 m/s road
-# between two narrow lanes, the ego drifts towards a lane whose light is red, crosses its
-# line while braking, swerves into the junction and stands there off its route: standing
-# satisfies every rule but progress; 0.88x before this stop's drivable margin).
-# docs/SUMO.md has the bench figures.
+# is 0.7x (no stall). fokr_bs_demo joined at stop 25 (a wide junction's lanes no longer
+# crowd the edge after it out of the Scene): 1 s 0.90x -> 0.91x over 60 s, its own 0.05 s
+# 1.00x (0.21x at stop 16). docs/SUMO.md has the bench figures.
 CASES = [(net, 1.0, 40.0, 0.9) for net in ("fkk_in", "cross", "square", "corridor", "bs3d",
-                                           "A10KW", "grid6")] + [
-    (net, 0.0, 20.0, 0.9) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW")] + [
+                                           "A10KW", "grid6", "fokr_bs_demo")] + [
+    (net, 0.0, 20.0, 0.9) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW",
+                                      "fokr_bs_demo")] + [
     (net, 0.0, 20.0, 0.7) for net in ("cross", "bs3d")]
 
 
