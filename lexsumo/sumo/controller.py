@@ -155,7 +155,8 @@ class EgoController:
         self.jaywalkers = [Jaywalker(j, self.net, i) for i, j in enumerate(jaywalkers)]
         self.dt = float(sumo_module.simulation.getDeltaT())
         self.plan_dt = float(self.planner.config.dt)
-        self.substeps, self.replan_every = schedule(self.dt, self.plan_dt, replan_every)
+        self.substeps, self.replan_every = schedule(self.dt, self.plan_dt, replan_every,
+                                                   warn=not self.observe)
         h = self.dt / self.substeps
         self._eval_n = 1 if self.substeps == 1 else max(1, math.ceil(h / EVAL_DT - 1e-9))
         self.link = EgoLink(sumo_module, self.net, ego_id, vclass)

@@ -100,12 +100,13 @@ def rebase_scene(scene: Scene, pose: tuple[float, float, float], v: float,
     return out
 
 
-def schedule(dt: float, plan_dt: float, replan_every: int | None) -> tuple[int, int]:
+def schedule(dt: float, plan_dt: float, replan_every: int | None, warn: bool = True
+             ) -> tuple[int, int]:
     """``(substeps, replan_every)`` for SUMO step ``dt`` s and planner step ``plan_dt``
-    s (see the module doc); warns once when ``dt`` is neither a multiple nor a divisor
-    of ``plan_dt``."""
+    s (see the module doc); warns once (``warn``: the ``sumo`` method makes no plans)
+    when ``dt`` is neither a multiple nor a divisor of ``plan_dt``."""
     r = plan_dt / dt if dt <= plan_dt else dt / plan_dt
-    if abs(r - round(r)) > 1e-6:
+    if warn and abs(r - round(r)) > 1e-6:
         warnings.warn(f"SUMO step {dt:g} s is neither a multiple nor a divisor of the "
                       f"planner step {plan_dt:g} s: plans are made every "
                       f"{f'{max(1, round(r))} SUMO steps' if dt <= plan_dt else 'sub-step'}",

@@ -41,6 +41,9 @@ def test_schedule_per_step_length() -> None:
         assert schedule(0.3, 0.5, None) == (1, 2)
     with pytest.warns(RuntimeWarning, match="sub-step"):
         assert schedule(0.7, 0.5, None) == (2, 1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the sumo method makes no plans: nothing to warn of
+        assert schedule(0.3, 0.5, None, warn=False) == (1, 2)
 
 
 def test_rebase_scene_is_the_scene_seen_later_from_the_new_pose() -> None:
