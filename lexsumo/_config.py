@@ -17,8 +17,20 @@ real time with it, 21.6-25.0x without (plan 11.1-13.3 against 12.8-14.9 ms); the
 method the same within noise. The starts still run on ``planner.threads`` threads. It
 must be set before JAX's CPU backend starts, so a process that computed with JAX before
 importing lexsumo keeps the pool.
+
+One-thread pool in single-thread processes (``$LEXSUMO_THREADS`` = 1: batch and bench
+workers, the observe worker). XLA's CPU client runs every computation on its own thread
+pool, one thread per CPU the process may use, and spreads the thunks of one computation
+over those threads; the Eigen flag above does not change that (nor did the
+``intra_op_parallelism_threads=1`` those workers used to pass: XLA ignores it). For the
+planner's small kernels this costs more than it gains: a plan of 8 starts on one Python
+thread took 24.8 ms wall and 45.6 ms CPU with the two threads, 26.5 ms and 26.8 ms with
+one (16 agents; the same decision). A worker beside another worker, or beside SUMO,
+took the other's core. Here the CPU client is created while the process is pinned to
+one CPU, so its pool has one thread, and then every thread gets all CPUs back.
 """
 
+import contextlib
 import os
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
@@ -38,3 +50,24 @@ if not os.environ.get("LEXSUMO_NO_JAX_CACHE"):
     )
     jax.config.update("jax_compilation_cache_dir", _cache)
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.2)
+
+
+def _one_thread_pool() -> None:
+    """Start JAX's CPU client with a one-thread pool (see the module doc)."""
+    try:
+        allowed = os.sched_getaffinity(0)
+    except (AttributeError, OSError):  # pragma: no cover - not Linux
+        return
+    if len(allowed) <= 1:
+        return
+    os.sched_setaffinity(0, {min(allowed)})
+    try:
+        jax.devices("cpu")
+    finally:
+        for tid in os.listdir("/proc/self/task"):
+            with contextlib.suppress(OSError):  # a thread that ended meanwhile
+                os.sched_setaffinity(int(tid), allowed)
+
+
+if os.environ.get("LEXSUMO_THREADS", "").strip() == "1":
+    _one_thread_pool()

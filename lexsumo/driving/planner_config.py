@@ -60,7 +60,7 @@ SINGLE_THREAD_ENV = {
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
     "MKL_NUM_THREADS": "1",
-    "XLA_FLAGS": f"{EIGEN_FLAG} intra_op_parallelism_threads=1",
+    "XLA_FLAGS": EIGEN_FLAG,  # and a one-thread XLA pool (lexsumo/_config.py)
     THREADS_ENV: "1",
 }
 
