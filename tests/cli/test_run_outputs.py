@@ -108,8 +108,8 @@ def test_a_warning_is_one_line_naming_the_command(tmp_path: Path) -> None:
     cfg = _cfg(tmp_path)
     proc = subprocess.run(
         [sys.executable, "-m", "lexsumo.cli.main", "run", "-c", str(cfg), "--ego", "car",
-         "--method", "sumo", "--duration", "1", "--out", str(tmp_path / "o"), "--",
-         "--step-length", "0.3"], capture_output=True, text=True, timeout=300)
+         "--duration", "0.6", "--set", "planner.starts=1", "--out", str(tmp_path / "o"),
+         "--", "--step-length", "0.3"], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     lines = [ln for ln in proc.stderr.splitlines() if "neither a multiple" in ln]
     assert len(lines) == 1 and lines[0].startswith("lexsumo run: warning: SUMO step 0.3 s")
