@@ -139,8 +139,7 @@ class EgoController:
         self.method = method
         self.observe = method == SUMO_METHOD
         self.radius = float(radius)
-        self.takeover_time = takeover_time
-        self.start_lat = float(start_lat)
+        self.takeover_time, self.start_lat = takeover_time, float(start_lat)
         self.init_speed = init_speed
         self.extend_route = extend_route
         self.respect_signals = respect_signals

@@ -37,6 +37,7 @@ COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
 ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
 CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
 RED = ("r", "u")
+JUNCTION_LANES = 3  # internal lanes of one junction kept before the lanes beyond it
 
 
 def lane_level(net: NetworkGeometry, lane: Any, on_route: bool, best: dict[str, float],
@@ -144,6 +145,24 @@ def own_continuations(net: NetworkGeometry, cur: str, best: dict[str, float]) ->
     if not cur or cur.startswith(":") or best.get(cur, LANE_ROUTE) == LANE_ROUTE:
         return set()
     return set(net.lane_vias.get(cur, ()))
+
+
+def spare_junction_lanes(order: list[int], lanes: list[Any], keep: set[str],
+                         cap: int = JUNCTION_LANES) -> list[bool]:
+    """Per candidate ``lanes[k]``: True for a junction-internal lane beyond the nearest
+    ``cap`` of its junction, counted in the candidates' ``order`` (ids in ``keep``: never).
+    Perception puts those after the other lanes of their class: on fokr_bs_demo a 3-lane
+    approach and its junction's 5 route lanes filled the 8 rows, the 5-lane edge after it
+    was left out, the Scene ended 15 m ahead and the ego braked at 6 m/s² before a free
+    junction."""
+    count: dict[str, int] = {}
+    spare = [False] * len(lanes)
+    for k in order:
+        ln = lanes[k]
+        if ln.internal and ln.id not in keep:
+            count[ln.junction] = count.get(ln.junction, 0) + 1
+            spare[k] = count[ln.junction] > cap
+    return spare
 
 
 def lane_end_rows(net: NetworkGeometry, lane_ids: list[str], levels: Any,

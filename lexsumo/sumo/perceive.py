@@ -53,7 +53,6 @@ REQUERY_DIST = 2.0  # m of ego motion before the lane set is queried again
 JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and previous
 # Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
 # exits: no motion from standstill stayed on the drivable area, the ego stood for good)
-JUNCTION_LANES = 3  # internal lanes of one junction kept before the lanes beyond it
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
 SIGHT_DECEL = 6.0  # m/s², the braking that sets the speed on sight (``v_sight``): a_min
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
@@ -203,17 +202,9 @@ class Perception:
         behind = [float(np.max((lanes[i].shape - xy) @ h)) < rear for i in idx.tolist()]
         near = np.round(dist, 1).tolist()
         order = sorted(range(len(idx)), key=lambda k: (off[k], behind[k], near[k]))
-        # a junction's internal lanes beyond its nearest JUNCTION_LANES after the other
-        # lanes of their class: on fokr_bs_demo a 3-lane approach and the junction's 5
-        # route lanes filled the rows, the 5-lane edge after it was left out, the Scene
-        # ended 10 m ahead and the ego braked at 6 m/s² before a free junction
-        count: dict[str, int] = {}
-        spare = [False] * len(idx)
-        for k in order:
-            ln = lanes[idx[k]]
-            if ln.internal and ln.id != cur and ln.id not in own:
-                count[ln.junction] = count.get(ln.junction, 0) + 1
-                spare[k] = count[ln.junction] > JUNCTION_LANES
+        # a wide junction's internal lanes leave rows to the road after it
+        spare = lanegraph.spare_junction_lanes(order, [lanes[i] for i in idx.tolist()],
+                                               own | {cur})
         order = sorted(order, key=lambda k: (off[k], behind[k], spare[k]))[:MAX_LANES]
         return idx, order, best, own
 
