@@ -187,24 +187,24 @@ class Perception:
         keep = [k for k, i in enumerate(idx.tolist())
                 if i in ok or not lanes[i].internal or lanes[i].id in own or lanes[i].id == cur]
         idx, dist = idx[keep], dist[keep]
+        cand = [lanes[i] for i in idx.tolist()]
         # route lanes (incl. the junction's internal lanes) and the ego's own lane first,
         # then by distance (to 0.1 m: np.round, as round() of a numpy float). The
         # ego's own lane is kept when the route does not continue from it: on A10KW's
         # 4-lane motorway SUMO inserted the ego on the exit lane, the route lanes filled
         # the MAX_LANES rows, and the ego stood outside every Scene lane (rank 1)
-        off = [i not in ok and lanes[i].id != cur for i in idx.tolist()]
+        off = [i not in ok and ln.id != cur for i, ln in zip(idx.tolist(), cand, strict=True)]
         # a lane that ends behind the ego's rear bumper covers no part of it: after the
         # lanes ahead (on fokr_bs_demo's 4-lane roads the junction's internal lanes just
         # passed filled the rows, the Scene ended 14 m ahead, and the ego braked from
         # 12 to 2.5 m/s on a free road at every junction)
         h = np.array([math.cos(yaw), math.sin(yaw)])
         rear = -0.5 * self.ego_size[0]
-        behind = [float(np.max((lanes[i].shape - xy) @ h)) < rear for i in idx.tolist()]
+        behind = [float(np.max((ln.shape - xy) @ h)) < rear for ln in cand]
         near = np.round(dist, 1).tolist()
         order = sorted(range(len(idx)), key=lambda k: (off[k], behind[k], near[k]))
         # a wide junction's internal lanes leave rows to the road after it
-        spare = lanegraph.spare_junction_lanes(order, [lanes[i] for i in idx.tolist()],
-                                               own | {cur})
+        spare = lanegraph.spare_junction_lanes(order, cand, own | {cur})
         order = sorted(order, key=lambda k: (off[k], behind[k], spare[k]))[:MAX_LANES]
         return idx, order, best, own
 
