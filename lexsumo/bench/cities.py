@@ -2,7 +2,8 @@
 on real junctions.
 
 Networks: the eclipse-sumo wheel's game scenarios (``sumo/tools/game``: fkk_in, cross,
-square, corridor, A10KW, bs3d, fokr_bs_demo, grid6; read in place) and the shipped
+square, corridor, A10KW, bs3d, fokr_bs_demo, grid6, ramp: a 120 km/h highway with
+an on- and an off-ramp; read in place) and the shipped
 ``networks/roundabout`` and ``networks/junction``. Per network, 3 egos (``--ego auto``:
 the first passenger car departing after ``begin``, ``begin + 20`` s, ``begin + 40`` s),
 60 s after takeover, at 0.1 s and 0.5 s SUMO steps; each run once with the planner
@@ -39,7 +40,7 @@ SEED = 1
 
 # name -> takeover window start (s): traffic established, before the demand ends
 GAMES = {"fkk_in": 20.0, "cross": 20.0, "square": 20.0, "corridor": 30.0, "A10KW": 120.0,
-         "bs3d": 20.0, "fokr_bs_demo": 54060.0, "grid6": 20.0}
+         "bs3d": 20.0, "fokr_bs_demo": 54060.0, "grid6": 20.0, "ramp": 60.0}
 OWN = {"roundabout": 60.0, "junction": 60.0}
 TARGETS = {"distance_ratio": 0.9, "offroad_share": 0.02, "max_stop_s": 10.0}
 

@@ -19,8 +19,8 @@ Schedule (SUMO step ``dt``, planner step ``planner.dt``, independent):
   with the agents advanced by their constant-velocity prediction
   (:func:`lexsumo.sumo.convert.rebase_scene`) and its inputs are integrated in sequence;
   one pose is written per SUMO step; the rules are scored on the motion sampled every
-  ``<= EVAL_DT`` s over the whole SUMO step. (A step that is neither a multiple nor a
-  divisor of ``planner.dt`` warns once.)
+  ``<= EVAL_DT`` s over the whole SUMO step. (A step neither a multiple nor a divisor
+  of ``planner.dt`` warns once.) The perception radius is grown for a fast route.
 
 The ego's class and size come from its SUMO vType (read at takeover,
 :class:`lexsumo.sumo.egolink.VType`); a planner given as a config is built at takeover
@@ -64,7 +64,7 @@ from lexsumo.sumo.observe_process import RemoteObserver
 from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perception
-from lexsumo.sumo.route import RoutePath
+from lexsumo.sumo.route import RoutePath, sight_radius
 from lexsumo.sumo.signals import stop_lines
 
 __all__ = ["EgoController", "EgoFault", "make_planner"]
@@ -84,7 +84,7 @@ class EgoController:
             its rules are used.
         sumo_module: the ``libsumo`` or ``traci`` module driving the simulation.
         network: the ``.net.xml`` (default: SUMO's ``net-file`` option).
-        radius: m, perception radius for lanes and agents.
+        radius: m, perception radius for lanes and agents, at least (route.sight_radius).
         method: None (plan with the planner) or ``"sumo"`` (observe SUMO's driver).
         takeover_time: s, take over at the first step at or after this time with the ego
             present; None: as soon as it is present (on insertion).
@@ -140,8 +140,7 @@ class EgoController:
         self.observe = method == SUMO_METHOD
         self.radius = float(radius)
         self.takeover_time, self.start_lat = takeover_time, float(start_lat)
-        self.init_speed = init_speed
-        self.extend_route = extend_route
+        self.init_speed, self.extend_route = init_speed, extend_route
         self.respect_signals = respect_signals
         if network is None:
             from lexsumo.sumo.session import resolve_option_path
@@ -199,6 +198,7 @@ class EgoController:
         self.route = self.link.route_from(idx)
         self.route.project(np.array([st.x, st.y]), window=1e9)
         cfg = getattr(self.planner, "config", None)
+        self.radius = sight_radius(self.radius, self.route, self.length, self.params.v_max)
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
                                      self.vclass, (self.length, self.width),
                                      float(getattr(cfg, "horizon", 1.5)))

@@ -44,7 +44,7 @@ from lexsumo.sumo.agents import DEFAULT_MASS, Agent, person_vars, read_agents, v
 from lexsumo.sumo.footprints import followers_keep_distance
 from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry
-from lexsumo.sumo.route import RoutePath
+from lexsumo.sumo.route import RoutePath, v_sight
 from lexsumo.sumo.windows import extended_lanes, lane_windows, meets
 
 __all__ = ["Perceived", "Perception"]
@@ -54,7 +54,6 @@ JOINT_RUN = 2.0  # m a lane runs on straight past its joints with the next and p
 # Scene lanes: a corner of a car crossing a kinked joint lies in neither lane (A10KW's
 # exits: no motion from standstill stayed on the drivable area, the ego stood for good)
 JUNCTION_WIDEN = 1.0  # m added to the width of junction-internal (route) lanes
-SIGHT_DECEL = 6.0  # m/s², the braking that sets the speed on sight (``v_sight``): a_min
 LANE_BACK = 10.0  # m, lane windows start this far behind the ego ...
 LANE_AHEAD = 40.0  # m ... and end this far ahead (capped by the radius): short windows keep
 # the LANE_POINTS samples dense enough for curves (the horizon covers ~25 m)
@@ -103,10 +102,7 @@ class Perception:
         self._prev_person: dict[str, tuple[float, float, float]] = {}  # id -> (t, x, y)
         self.lane_choice: SpeedGain | None = None  # the planner's speed-gain lane choice
         self._v = 0.0  # m/s, the ego's speed at the last perceive (lane window length)
-        # driving on sight (StVO §3 (1)): able to stop within the perceived radius at
-        # SIGHT_DECEL; at 27 m/s on A10KW a slow leader appeared 60 m ahead and the ego,
-        # braking hard, swerved into the next lane (a collision)
-        self.v_sight = math.sqrt(2.0 * SIGHT_DECEL * max(self.radius - ego_size[0] - 1.0, 1.0))
+        self.v_sight = v_sight(self.radius, ego_size[0])  # m/s, driving on sight
         self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
         self._waived: set[str] | None = None  # lane-end lines passed at takeover
         self._yaw = 0.0  # rad, the ego's heading at the last perception

@@ -17,6 +17,26 @@ from lexsumo.sumo.polyline import arc_lengths, join, point_at, project
 B_COMFORT = 2.5  # m/s², comfortable deceleration towards a lower limit ahead
 LOOKAHEAD = 80.0  # m of route ahead considered
 PROFILE_DS = 0.5  # m, sample spacing of the profile
+SIGHT_DECEL = 6.0  # m/s², the braking that sets the speed on sight (``v_sight``): a_min
+SIGHT_RADIUS_MAX = 150.0  # m: the radius grows at most to this (41.6 m/s on sight)
+
+
+def v_sight(radius: float, length: float) -> float:
+    """m/s: driving on sight (StVO §3 (1)), able to stop at ``SIGHT_DECEL`` within the
+    perception ``radius`` m (less the ego's ``length`` + 1 m). At 27 m/s on A10KW a slow
+    leader appeared 60 m ahead and the ego, braking hard, swerved into the next lane."""
+    return math.sqrt(2.0 * SIGHT_DECEL * max(radius - length - 1.0, 1.0))
+
+
+def sight_radius(radius: float, route: RoutePath, length: float, v_max: float) -> float:
+    """The perception radius m: at least ``radius``, grown (up to ``SIGHT_RADIUS_MAX``)
+    until :func:`v_sight` reaches the fastest lane speed on ``route`` (at most the ego's
+    ``v_max`` m/s). With 60 m alone the ego could not go above 25.5 m/s: on the wheel's
+    ramp game (120 km/h) it drove 0.76x the distance of SUMO's driver on the same ego."""
+    v = min(max((route.net.lanes[k].speed for _, k, _, _ in route.edge_spans), default=0.0),
+            v_max)
+    return max(float(radius), min(v * v / (2.0 * SIGHT_DECEL) + length + 2.0,
+                                  SIGHT_RADIUS_MAX))
 
 
 class RoutePath:

@@ -23,11 +23,13 @@ pytestmark = pytest.mark.sumo
 # 3 m/s²), bs3d (0.2 s) 0.86x (SUMO's driver changed into the shorter queue): their floor
 # is 0.7x (no stall). fokr_bs_demo joined at stop 25 (a wide junction's lanes no longer
 # crowd the edge after it out of the Scene): 1 s 0.90x -> 0.91x over 60 s, its own 0.05 s
-# 1.00x (0.21x at stop 16). docs/SUMO.md has the bench figures.
+# 1.00x (0.21x at stop 16). ramp (a 120 km/h highway) joined at stop 26: 0.80x -> 0.99x
+# at its own 0.2 s once the perception radius grew to the speed on sight of 120 km/h.
+# docs/SUMO.md has the bench figures.
 CASES = [(net, 1.0, 40.0, 0.9) for net in ("fkk_in", "cross", "square", "corridor", "bs3d",
                                            "A10KW", "grid6", "fokr_bs_demo")] + [
     (net, 0.0, 20.0, 0.9) for net in ("fkk_in", "square", "corridor", "grid6", "A10KW",
-                                      "fokr_bs_demo")] + [
+                                      "fokr_bs_demo", "ramp")] + [
     (net, 0.0, 20.0, 0.7) for net in ("cross", "bs3d")]
 
 

@@ -4,6 +4,7 @@ approach lane, drivable lanes from SUMO's lane graph, the traffic rules on them.
 from __future__ import annotations
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -140,3 +141,22 @@ def test_scene_reaches_past_a_junction_with_many_lanes(tmp_path, monkeypatch):
         ahead = float(np.asarray(scene.lane_xy)[lanes][..., 0].max())
         assert ahead > 20.0, ahead  # m ahead of the ego on a route lane (was 15 m)
         assert p.u[0, 0] > -1.0, p.u  # no braking before the free junction
+
+
+def test_radius_grows_to_the_sight_distance_of_a_fast_route():
+    """The wheel's ramp game: a 120 km/h highway route gets a radius in which the ego can
+    stop from 120 km/h (with 60 m the speed on sight was 25.5 m/s, and the ego drove
+    0.80x SUMO's driver over 20 s); the 50 km/h on-ramp and a slow ego keep 60 m."""
+    from lexsumo.sumo.route import SIGHT_RADIUS_MAX, sight_radius, v_sight
+
+    net = load_network(GAME.parent / "ramp" / "ramp.net.xml")
+    highway = RoutePath(net, ["gneE2", "offramp", "gneE3", "gneE7", "gneE8", "gneE11"])
+    r = sight_radius(60.0, highway, 5.0, 55.6)
+    assert 95.0 < r < 110.0
+    assert v_sight(r, 5.0) >= 33.33 > v_sight(60.0, 5.0)
+    assert sight_radius(60.0, RoutePath(net, ["gneE15"]), 5.0, 55.6) == 60.0  # 13.89 m/s
+    assert sight_radius(60.0, highway, 12.0, 22.0) == 60.0  # a truck limited to 22 m/s
+    assert sight_radius(200.0, highway, 5.0, 55.6) == 200.0  # the user's radius is a floor
+    autobahn = SimpleNamespace(net=SimpleNamespace(lanes=[SimpleNamespace(speed=83.3)]),
+                               edge_spans=[("e", 0, 0.0, 100.0)])  # bs3d's 300 km/h lanes
+    assert sight_radius(60.0, autobahn, 5.0, 83.3) == SIGHT_RADIUS_MAX
