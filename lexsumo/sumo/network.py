@@ -23,10 +23,10 @@ from lexsumo.sumo.polyline import _point_seg_dist, arc_lengths, join
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
-# anticipatory speed profile along a route (RoutePath.speed_profile): junction turns at
-# v <= sqrt(A_LAT_COMFORT R), the curve_speed rule's lateral acceleration (2.5 m/s² held
-# cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver turned at 10)
+# junction turns at v <= sqrt(A_LAT_COMFORT R) (RoutePath.speed_profile), the curve_speed
+# rule's (2.5 m/s² held cross's right turn at 5.4 m/s, SUMO's driver turned at 10)
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
+CAR_WIDTH = 1.8  # m: the width a turn's widest arc leaves room for (turn_radius)
 
 #: blinker bits (TraCI VAR_SIGNALS: 1 right, 2 left) -> SUMO link directions, preferred first
 TURN_DIRS: dict[int, tuple[str, ...]] = {0: ("s",), 1: ("r", "R"), 2: ("l", "L", "t")}
@@ -192,11 +192,9 @@ class NetworkGeometry:
         self._near: dict[tuple, np.ndarray] = {}  # (cell box, vclass) -> segment indices
 
     def _mask_for(self, vclass: str) -> np.ndarray:
-        m = self.allowed_mask.get(vclass)
-        if m is None:
-            m = np.array([vclass in ln.allowed for ln in self.lanes], dtype=bool)
-            self.allowed_mask[vclass] = m
-        return m
+        if vclass not in self.allowed_mask:
+            self.allowed_mask[vclass] = np.array([vclass in ln.allowed for ln in self.lanes])
+        return self.allowed_mask[vclass]
 
     def _candidates(self, cells: tuple[int, int, int, int], vclass: str) -> np.ndarray:
         """Sorted indices of the ``vclass`` segments in grid cells ``(x0, y0, x1, y1)``
@@ -214,9 +212,8 @@ class NetworkGeometry:
             self._near[key] = idx
         return idx
 
-    def lanes_near(
-        self, xy: np.ndarray, radius: float, vclass: str = "passenger"
-    ) -> tuple[np.ndarray, np.ndarray]:
+    def lanes_near(self, xy: np.ndarray, radius: float, vclass: str = "passenger"
+                   ) -> tuple[np.ndarray, np.ndarray]:
         """Lanes usable by ``vclass`` with some point within ``radius`` m of ``xy (2,)``.
 
         Returns ``(lane indices (n,), distances (n,) m)`` sorted by distance.
@@ -305,23 +302,26 @@ class NetworkGeometry:
 
     def turn_radius(self, a: str, b: str, via: str) -> float:
         """Mean radius (m) of internal lane ``via`` on the turn from edge ``a`` to ``b``:
-        the length of the curved pieces of its connection's internal chain (a turn split at
-        an internal junction is several lanes) over the edges' heading change, inf for a
-        straight piece (a lane whose own shape turns by less than CURVED_LANE, e.g. the
-        run-up of a left turn).
-        Each piece's own length over the whole turn made the second piece of a split
-        turn (e.g. a roundabout exit) a 3.5 m radius: 2.9 m/s."""
+        the length of the curved pieces of its internal chain (a turn split at an internal
+        junction is several lanes; each piece's own length made a roundabout exit's second
+        piece 3.5 m) over the edges' heading change; inf for a straight piece (turning by
+        less than CURVED_LANE, e.g. a left turn's run-up). At least the widest arc through
+        the turn as a kink inside the lanes (room for ``CAR_WIDTH``, tangent points on the
+        edges): the ramp game's 43-degree kink within 4.3 m gave 5.7 m, the arc 18.7 m."""
         lane = self.lanes[self.lane_index[via]]
         turn = self.turn(a, b)
         if _bend(lane.shape) < CURVED_LANE or turn < CURVED_LANE:
             return math.inf
-        return self._chain_length.get((a, b, via), lane.length) / turn
+        la, lb = (self.lanes[self.edge_lanes[e][0]] for e in (a, b))
+        slack = max(0.0, min(la.width, lb.width) - CAR_WIDTH)  # m, both sides of the path
+        arc = min(slack / (1.0 / math.cos(0.5 * turn) - 1.0),
+                  min(la.length, lb.length) / math.tan(0.5 * turn)) if turn < 3.0 else 0.0
+        return max(self._chain_length.get((a, b, via), lane.length) / turn, arc)
 
     def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_COMFORT) -> float:
         """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum
         over its internal lanes of min(SUMO's speed, sqrt(a_lat R)); inf without any."""
-        cache = self.__dict__.setdefault("_jspeed", {})
-        key = (a, b, a_lat)
+        cache, key = self.__dict__.setdefault("_jspeed", {}), (a, b, a_lat)
         if key not in cache:
             v = math.inf
             for via in self._via.get((a, b), []):

@@ -276,3 +276,29 @@ def test_passing_safety_relaxes_only_cars_passing_from_behind_beside():
     assert float(rule(stand, t, car(-8.0, -1.9, 10.6))) > 0.0
     with pytest.raises(ValueError, match="passing_safety"):
         _rule("avoid_collision", passing_safety=-1.0)
+
+
+def test_safe_distance_keeps_the_front_out_of_the_lane_of_a_car_beside():
+    # A10KW at 0.1 s: the creeping ego (0.6 m/s, 0.26 rad towards the next lane) put its
+    # front into the lane of a car standing beside it; SUMO, whose lanes are 1-D and
+    # which places the ego by its front bumper, then had both on one lane with a gap of
+    # -3.84 m: a collision, though the bodies were 0.35 m apart
+    sd = _rule("safe_distance", corridor=0.6, ego_length=5.0)
+    k, t = 5, jnp.arange(1, 6) * 0.1
+
+    def ego(y: float, yaw: float) -> object:
+        return jnp.asarray(np.tile([0.0, y, yaw, 0.6], (k, 1)))
+
+    def car(x: float, y: float) -> object:
+        return make_scene(_lanes(), [{"xy": (x, y), "vel": (0.0, 0.0), "heading": 0.0,
+                                      "length": 5.0, "width": 1.8, "mass": 1500.0,
+                                      "kind": KIND_VEHICLE}], (60, 0), 0.6)
+
+    turning = ego(1.0, 0.26)  # front at y = 1.64, 1.56 m from the next lane's centre
+    assert float(sd(turning, t, car(-0.6, LANE_W))) > 1.0  # beside: its lane entered
+    assert float(sd(turning, t, car(-9.0, LANE_W))) == 0.0  # 4 m behind the ego's back
+    assert float(sd(ego(0.0, 0.0), t, car(-0.6, LANE_W))) == 0.0  # beside, own lane kept
+    assert float(sd(ego(0.0, 0.0), t, car(-7.0, 0.0))) == 0.0  # a follower 2 m behind
+    # the penalty rises as the front moves into the lane (a gradient to steer back out)
+    assert float(sd(ego(0.8, 0.26), t, car(-0.6, LANE_W))) < float(
+        sd(turning, t, car(-0.6, LANE_W)))

@@ -91,8 +91,8 @@ def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
 
 
 def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.3,
-                  ego_length: float = 4.5, ego_width: float = 1.8, decel: float = 4.5
-                  ) -> RuleFn:
+                  ego_length: float = 4.5, ego_width: float = 1.8, decel: float = 4.5,
+                  lane_half: float = 1.6, side_margin: float = 0.5) -> RuleFn:
     """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor that
     drives the ego's way (heading within 90° of the ego's).
 
@@ -104,11 +104,22 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
     horizon saw a standing queue when a stop needed more than 6 m/s²).
     (m²), ``gap`` = longitudinal distance in the ego's heading frame minus both half
     lengths. Constant-velocity agents as in ``avoid_collision``.
+
+    Plus, for a vehicle driving the ego's way whose lane the ego's front enters, the
+    overlap (m) of their extents along that vehicle's heading, with ``side_margin`` m,
+    squared and weighted by ``clip((lane_half + 0.1 - |y_f|) / 0.5, 0, 1)``, ``y_f`` the
+    front's offset from the vehicle's centre line. SUMO's lanes are one-dimensional and
+    the ego is on the lane of its front bumper (``moveToXY``'s position): a front that
+    enters the lane of a car beside the ego puts both on one lane, overlapping, a
+    collision for SUMO (A10KW at 0.1 s: the ego's front crossed beside a standing car,
+    gap -3.84 m, with the bodies 0.35 m apart).
     """
     _positive("headway", headway, True)
     _positive("d_min", d_min, True)
     _positive("corridor", corridor, True)
     _positive("decel", decel, True)
+    _positive("lane_half", lane_half, True)
+    _positive("side_margin", side_margin, True)
     inv = 0.0 if decel == 0 else 0.5 / decel
 
     def fixed(times: Any, scene: Any) -> dict[str, Any]:
@@ -136,7 +147,16 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         # leader (it pulls away), the requirement never below d_min
         need = jnp.maximum(0.0, headway * v + inv * (v * v - v_a * v_a))
         g = jnp.maximum(0.0, d_min + need - gap)
-        return jnp.sum(jnp.where(sel, g * g, 0.0))
+        # the ego's front on a same-way vehicle's lane, their extents along it overlapping
+        ch, sh = jnp.cos(scene.agent_heading)[None], jnp.sin(scene.agent_heading)[None]
+        qx, qy = 0.5 * ego_length * c - q[..., 0], 0.5 * ego_length * s - q[..., 1]
+        along_f, lat_f = ch * qx + sh * qy, ch * qy - sh * qx  # front, vehicle's frame
+        half = 0.5 * scene.agent_length[None] + side_margin
+        ov = jnp.maximum(0.0, jnp.minimum(along_f, half)
+                         - jnp.maximum(along_f - ego_length, -half))
+        w = jnp.clip((lane_half + 0.1 - jnp.abs(lat_f)) / 0.5, 0.0, 1.0)
+        side = jnp.where(same_way & fx["veh"][None], w * ov * ov, 0.0)
+        return jnp.sum(jnp.where(sel, g * g, 0.0)) + jnp.sum(side)
 
     return split_rule(core, fixed)
 
