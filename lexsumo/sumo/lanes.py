@@ -29,6 +29,7 @@ from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import project
 
 CHANGE_RESERVE = 150.0  # m before its end from which the ego leaves a non-continuing lane
+CHANGE_TIME, CHANGE_MIN = 6.0, 40.0  # s, m: ... at most this long at its speed, at least
 ENTER_RESERVE = 200.0  # m of a non-continuing lane needed to change lanes into it
 STICKY_PAST = 1.0  # m past its line up to which a light SUMO dropped still binds
 STOP_BACK = 1.0  # m: a stop line lies this far before its lane's end (SUMO maps a front
@@ -56,7 +57,8 @@ def lane_level(net: NetworkGeometry, lane: Any, on_route: bool, best: dict[str, 
     return LANE_ROUTE if on_route else LANE_LEAVE if leave else 0.0
 
 
-def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
+def best_lane_ok(sumo: Any, ego_id: str, v: float | None = None,
+                 leaving: set[str] | None = None) -> dict[str, float]:
     """Lane id -> ``lane_ok`` level for the lanes of the ego's current (or, on a junction,
     next) edge from ``vehicle.getBestLanes``.
 
@@ -73,7 +75,14 @@ def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
     may have to cross it to reach the route lane: on A10KW's jammed motorway it was
     marked undrivable and the ego drove to the end of its own lane and off the road),
     but entering it violates ``route_lane``, so only a higher rule (a swerve) does, and
-    :func:`lane_end_rows` stops the ego before its end."""
+    :func:`lane_end_rows` stops the ego before its end.
+
+    Given the ego's speed ``v`` m/s, its own lane is left from ``CHANGE_TIME`` s at that
+    speed before its end (between ``CHANGE_MIN`` m and ``CHANGE_RESERVE`` m), and once
+    left (``leaving``: the ids, kept by the caller) it stays so: on the wheel's ramp game
+    the 110 m acceleration lane was to leave from its start, where the ego entered it at
+    4 m/s; the change that asked for crept sideways at walking pace towards the 30 m/s
+    traffic and stood (0.42x SUMO's driver, who accelerates first and merges at speed)."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
@@ -87,12 +96,17 @@ def best_lane_ok(sumo: Any, ego_id: str) -> dict[str, float]:
             links = []
         cur, pos = (links[0][0] if links else cur), 0.0
     out = {}
+    reserve = CHANGE_RESERVE if v is None else min(CHANGE_RESERVE,
+                                                   max(CHANGE_MIN, CHANGE_TIME * v))
     for b in best:
         left = float(b[1]) - pos
         if bool(b[4]) and int(b[3]) == 0:
             out[b[0]] = LANE_ROUTE
         elif b[0] == cur:
-            out[b[0]] = LANE_USABLE if left > CHANGE_RESERVE else LANE_LEAVE
+            leave = left <= reserve or (leaving is not None and cur in leaving)
+            out[b[0]] = LANE_LEAVE if leave else LANE_USABLE
+            if leave and leaving is not None:
+                leaving.add(cur)
         else:
             out[b[0]] = LANE_USABLE if left > ENTER_RESERVE else LANE_LEAVE
     return out

@@ -104,6 +104,7 @@ class Perception:
         self._v = 0.0  # m/s, the ego's speed at the last perceive (lane window length)
         self.v_sight = v_sight(self.radius, ego_size[0])  # m/s, driving on sight
         self._best: dict[str, float] = {}  # best_lane_ok at the last lane query
+        self._leaving: set[str] = set()  # the ego's own lanes best_lane_ok made to leave
         self._waived: set[str] | None = None  # lane-end lines passed at takeover
         self._yaw = 0.0  # rad, the ego's heading at the last perception
         self._occ: list[tuple[str, float, float, float]] = []  # vehicles: lane, pos, v, len
@@ -171,7 +172,8 @@ class Perception:
         Scene in row order, :func:`best_lane_ok` (also kept as ``_best``) and the ids of
         the ego's own continuations."""
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
-        best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id)  # continues?
+        best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id, self._v,
+                                                   self._leaving)  # continues?
         # junction-internal lanes off the route (turns of other approaches) overlap the
         # ego's path with turning speed limits and crowd out real lanes: leave them out,
         # except where the ego's own lane leads when the route does not continue from it
