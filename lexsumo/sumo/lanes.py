@@ -58,7 +58,8 @@ def lane_level(net: NetworkGeometry, lane: Any, on_route: bool, best: dict[str, 
 
 
 def best_lane_ok(sumo: Any, ego_id: str, v: float | None = None,
-                 leaving: set[str] | None = None) -> dict[str, float]:
+                 leaving: set[str] | None = None, net: NetworkGeometry | None = None
+                 ) -> dict[str, float]:
     """Lane id -> ``lane_ok`` level for the lanes of the ego's current (or, on a junction,
     next) edge from ``vehicle.getBestLanes``.
 
@@ -77,12 +78,16 @@ def best_lane_ok(sumo: Any, ego_id: str, v: float | None = None,
     but entering it violates ``route_lane``, so only a higher rule (a swerve) does, and
     :func:`lane_end_rows` stops the ego before its end.
 
-    Given the ego's speed ``v`` m/s, its own lane is left from ``CHANGE_TIME`` s at that
-    speed before its end (between ``CHANGE_MIN`` m and ``CHANGE_RESERVE`` m), and once
-    left (``leaving``: the ids, kept by the caller) it stays so: on the wheel's ramp game
-    the 110 m acceleration lane was to leave from its start, where the ego entered it at
-    4 m/s; the change that asked for crept sideways at walking pace towards the 30 m/s
-    traffic and stood (0.42x SUMO's driver, who accelerates first and merges at speed)."""
+    Given the ego's speed ``v`` m/s and ``net``, its own lane, if it ends without a
+    successor (a lane drop, an acceleration lane: no connection in ``net``), is left
+    from ``CHANGE_TIME`` s at that speed before its end (between ``CHANGE_MIN`` and
+    ``CHANGE_RESERVE`` m), and once left (``leaving``: the ids, kept by the caller) it
+    stays so: on the wheel's ramp game the 110 m acceleration lane was to leave from its
+    start, where the ego entered it at 4 m/s; the change that asked for crept sideways at
+    walking pace towards the 30 m/s traffic and stood (0.42x SUMO's driver, who
+    accelerates first and merges at speed). A lane that leads elsewhere (a turn lane
+    of a widening) keeps ``CHANGE_RESERVE``: on cross at 0.5 s the shorter reserve let
+    the route lane queue up first (0.87x)."""
     try:
         best = sumo.vehicle.getBestLanes(ego_id)
         pos = float(sumo.vehicle.getLanePosition(ego_id))
@@ -96,8 +101,9 @@ def best_lane_ok(sumo: Any, ego_id: str, v: float | None = None,
             links = []
         cur, pos = (links[0][0] if links else cur), 0.0
     out = {}
-    reserve = CHANGE_RESERVE if v is None else min(CHANGE_RESERVE,
-                                                   max(CHANGE_MIN, CHANGE_TIME * v))
+    reserve = CHANGE_RESERVE
+    if v is not None and net is not None and not net.lane_links.get(cur):  # a lane drop
+        reserve = min(CHANGE_RESERVE, max(CHANGE_MIN, CHANGE_TIME * v))
     for b in best:
         left = float(b[1]) - pos
         if bool(b[4]) and int(b[3]) == 0:

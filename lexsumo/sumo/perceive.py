@@ -173,7 +173,7 @@ class Perception:
         the ego's own continuations."""
         idx, dist = self.net.lanes_near(xy, self.radius, self.vclass)
         best = self._best = lanegraph.best_lane_ok(self.sumo, self.ego_id, self._v,
-                                                   self._leaving)  # continues?
+                                                   self._leaving, self.net)  # continues?
         # junction-internal lanes off the route (turns of other approaches) overlap the
         # ego's path with turning speed limits and crowd out real lanes: leave them out,
         # except where the ego's own lane leads when the route does not continue from it

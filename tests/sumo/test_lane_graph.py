@@ -12,8 +12,10 @@ import pytest
 from lexsumo.driving.scene import A_LAT_COMFORT, LANE_LEAVE, LANE_ROUTE, LANE_USABLE
 from lexsumo.sumo import lanes
 from lexsumo.sumo.network import load_network
+from lexsumo.sumo.session import sumo_home
 
 ROOT = Path(__file__).resolve().parents[2]
+RAMP = sumo_home() / "tools" / "game" / "ramp" / "ramp.net.xml"
 
 
 class _Veh:
@@ -54,6 +56,29 @@ def test_a_non_continuing_lane_is_usable_from_it_left_before_its_end_not_entered
     later = [("e_0", 69.1, 0.0, 1, True, ()), ("e_1", 651.5, 0.0, 0, True, ())]
     assert lanes.best_lane_ok(_Sumo(later, 5.0, "e_0"), "ego") == {"e_0": LANE_LEAVE,
                                                                    "e_1": LANE_ROUTE}
+
+
+def test_an_own_lane_to_leave_is_left_from_a_few_seconds_before_its_end_and_stays_left():
+    # the ramp game's 110 m acceleration lane gneE7_0, a lane drop (the route goes on from
+    # gneE7_1): at 4 m/s after the ramp's kinks it is usable (6 s x 4 m/s < 40 m:
+    # accelerate first), at 20 m/s to leave (120 m), and once left it stays so
+    best = [("gneE7_0", 110.0, 0.0, 1, False, ()), ("gneE7_1", 800.0, 0.0, 0, True, ())]
+    net = load_network(RAMP)
+    assert "gneE7_0" not in net.lane_links and net.lane_links["gneE7_1"]  # a lane drop
+    sumo, leaving = _Sumo(best, 2.0, "gneE7_0"), set()
+    assert lanes.best_lane_ok(sumo, "ego")["gneE7_0"] == LANE_LEAVE  # no speed: 150 m
+    assert lanes.best_lane_ok(sumo, "ego", 4.0, leaving, net)["gneE7_0"] == LANE_USABLE
+    assert not leaving
+    assert lanes.best_lane_ok(sumo, "ego", 20.0, leaving, net)["gneE7_0"] == LANE_LEAVE
+    assert leaving == {"gneE7_0"}
+    assert lanes.best_lane_ok(sumo, "ego", 4.0, leaving, net)["gneE7_0"] == LANE_LEAVE
+    near_end = _Sumo(best, 75.0, "gneE7_0")  # 35 m left: to leave even standing
+    assert lanes.best_lane_ok(near_end, "ego", 0.0, set(), net)["gneE7_0"] == LANE_LEAVE
+    assert lanes.best_lane_ok(sumo, "ego", 4.0, set(), net)["gneE7_1"] == LANE_ROUTE
+    # a lane that leads elsewhere keeps the 150 m (cross's widening at 0.5 s: 0.87x)
+    turn = [("gneE7_1", 110.0, 0.0, -1, False, ()), ("gneE7_0", 800.0, 0.0, 0, True, ())]
+    on_turn = _Sumo(turn, 2.0, "gneE7_1")
+    assert lanes.best_lane_ok(on_turn, "ego", 4.0, set(), net)["gneE7_1"] == LANE_LEAVE
 
 
 def test_split_turns_use_the_whole_internal_chain():
