@@ -25,7 +25,8 @@ Schema (defaults in brackets)::
                 (SUMO vClass), length [4.5] m, width [1.8] m
     [planner]   a ``lexsumo.driving.planner.PlannerConfig`` (keys and defaults there),
                 validated here: ``planner.<key>`` errors like every other table
-    [perception] radius [60.0] m: agents and lanes within this radius of the ego
+    [perception] radius [60.0] m: agents and lanes within this radius of the ego (at
+                least: grown for a fast route, ``lexsumo.sumo.route.sight_radius``)
     [[jaywalker]] id (required, unique), start / target = {lane, pos, lat} (lane id,
                 m along the lane, m lateral, + left), speed [1.3] m/s, exactly one of
                 trigger_time s (appear at this time) or trigger_distance m (appear when
