@@ -26,7 +26,6 @@ MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
 # junction turns at v <= sqrt(A_LAT_COMFORT R) (RoutePath.speed_profile), the curve_speed
 # rule's (2.5 m/s² held cross's right turn at 5.4 m/s, SUMO's driver turned at 10)
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
-CAR_WIDTH = 1.8  # m: the width a turn's widest arc leaves room for (turn_radius)
 
 #: blinker bits (TraCI VAR_SIGNALS: 1 right, 2 left) -> SUMO link directions, preferred first
 TURN_DIRS: dict[int, tuple[str, ...]] = {0: ("s",), 1: ("r", "R"), 2: ("l", "L", "t")}
@@ -302,21 +301,17 @@ class NetworkGeometry:
 
     def turn_radius(self, a: str, b: str, via: str) -> float:
         """Mean radius (m) of internal lane ``via`` on the turn from edge ``a`` to ``b``:
-        the length of the curved pieces of its internal chain (a turn split at an internal
-        junction is several lanes; each piece's own length made a roundabout exit's second
-        piece 3.5 m) over the edges' heading change; inf for a straight piece (turning by
-        less than CURVED_LANE, e.g. a left turn's run-up). At least the widest arc through
-        the turn as a kink inside the lanes (room for ``CAR_WIDTH``, tangent points on the
-        edges): the ramp game's 43-degree kink within 4.3 m gave 5.7 m, the arc 18.7 m."""
+        the length of the curved pieces of its connection's internal chain (a turn split at
+        an internal junction is several lanes) over the edges' heading change, inf for a
+        straight piece (a lane whose own shape turns by less than CURVED_LANE, e.g. the
+        run-up of a left turn).
+        Each piece's own length over the whole turn made the second piece of a split
+        turn (e.g. a roundabout exit) a 3.5 m radius: 2.9 m/s."""
         lane = self.lanes[self.lane_index[via]]
         turn = self.turn(a, b)
         if _bend(lane.shape) < CURVED_LANE or turn < CURVED_LANE:
             return math.inf
-        la, lb = (self.lanes[self.edge_lanes[e][0]] for e in (a, b))
-        slack = max(0.0, min(la.width, lb.width) - CAR_WIDTH)  # m, both sides of the path
-        arc = min(slack / (1.0 / math.cos(0.5 * turn) - 1.0),
-                  min(la.length, lb.length) / math.tan(0.5 * turn)) if turn < 3.0 else 0.0
-        return max(self._chain_length.get((a, b, via), lane.length) / turn, arc)
+        return self._chain_length.get((a, b, via), lane.length) / turn
 
     def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_COMFORT) -> float:
         """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum

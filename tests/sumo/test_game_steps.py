@@ -61,10 +61,10 @@ def test_ramp_onramp_ego_accelerates_before_it_merges(tmp_path):
     """The ramp game at 1 s, its second auto ego: a car from the on-ramp, whose 110 m
     acceleration lane ends (a lane drop). The ego used to creep sideways at walking pace
     from the lane's start and stand (0.42x SUMO's driver over 60 s, stopped 3 s while it
-    drove); now it accelerates along the lane and merges at speed (0.78x). Below the
+    drove); now it accelerates along the lane and merges at speed (0.73x). Below the
     issue's 0.9x for a reason a rulebook driver keeps: the hand-drawn ramp has three
     34-43 degree kinks within 4-9 m, which SUMO's driver takes at 15.7 m/s and the ego at
-    the curve_speed rule's 3 m/s² (7-10 m/s)."""
+    the curve_speed rule's 3 m/s² (4-7 m/s)."""
     case = {"network": "ramp", "step": 1.0, "ego": 1, "duration": 60.0,
             "begin": cities.GAMES["ramp"] + cities.EGO_GAP_S}
     row = cities.run_pair(case, tmp_path)
