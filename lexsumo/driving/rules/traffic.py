@@ -92,7 +92,7 @@ def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
 
 def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.3,
                   ego_length: float = 4.5, ego_width: float = 1.8, decel: float = 4.5,
-                  lane_half: float = 1.6, side_margin: float = 0.5) -> RuleFn:
+                  side_margin: float = 0.5) -> RuleFn:
     """Keep ``d_min + headway · v`` m to every vehicle ahead in the ego's corridor that
     drives the ego's way (heading within 90° of the ego's).
 
@@ -105,10 +105,13 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
     (m²), ``gap`` = longitudinal distance in the ego's heading frame minus both half
     lengths. Constant-velocity agents as in ``avoid_collision``.
 
-    Plus, for a vehicle driving the ego's way whose lane the ego's front enters, the
+    Plus, for a vehicle driving the ego's way, behind the ego's centre at t = 0 (ahead
+    it is the leader term's), whose lane the ego's front enters, the
     overlap (m) of their extents along that vehicle's heading, with ``side_margin`` m,
-    squared and weighted by ``clip((lane_half + 0.1 - |y_f|) / 0.5, 0, 1)``, ``y_f`` the
-    front's offset from the vehicle's centre line. SUMO's lanes are one-dimensional and
+    squared and weighted by ``clip((w_l / 2 + 0.1 - |y_f|) / 0.5, 0, 1)``, ``y_f`` the
+    front's offset from the vehicle's centre line, ``w_l`` the width of the Scene lane
+    nearest the vehicle (with 3.2 m on fokr_bs_demo's 2.5 m lanes, a front 0.8 m off
+    its lane's centre counted, and the ego fell to 0.896x). SUMO's lanes are 1-D and
     the ego is on the lane of its front bumper (``moveToXY``'s position): a front that
     enters the lane of a car beside the ego puts both on one lane, overlapping, a
     collision for SUMO (A10KW at 0.1 s: the ego's front crossed beside a standing car,
@@ -118,15 +121,16 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
     _positive("d_min", d_min, True)
     _positive("corridor", corridor, True)
     _positive("decel", decel, True)
-    _positive("lane_half", lane_half, True)
     _positive("side_margin", side_margin, True)
     inv = 0.0 if decel == 0 else 0.5 / decel
 
     def fixed(times: Any, scene: Any) -> dict[str, Any]:
         """Agents' centres ``(K, A, 2)``, lateral reach ``(A,)``, vehicles ``(A,)``."""
+        d_lane = polyline_distance(scene.agent_xy, scene.lane_xy, scene.lane_mask)  # (A, L)
         return {"a_xy": agent_positions(scene, times),
                 "lat_max": 0.5 * (ego_width + scene.agent_width) + corridor,
-                "veh": scene.agent_mask & (scene.agent_kind == KIND_VEHICLE)}
+                "veh": scene.agent_mask & (scene.agent_kind == KIND_VEHICLE),
+                "lane_half": 0.5 * scene.lane_width[jnp.argmin(d_lane, axis=1)]}
 
     def core(states: Any, times: Any, scene: Any, fx: dict[str, Any], lane: Any) -> Any:
         a_xy = fx["a_xy"]
@@ -154,8 +158,9 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         half = 0.5 * scene.agent_length[None] + side_margin
         ov = jnp.maximum(0.0, jnp.minimum(along_f, half)
                          - jnp.maximum(along_f - ego_length, -half))
-        w = jnp.clip((lane_half + 0.1 - jnp.abs(lat_f)) / 0.5, 0.0, 1.0)
-        side = jnp.where(same_way & fx["veh"][None], w * ov * ov, 0.0)
+        w = jnp.clip((fx["lane_half"][None] + 0.1 - jnp.abs(lat_f)) / 0.5, 0.0, 1.0)
+        behind = (scene.agent_xy[:, 0] < 0.0)[None]  # at t = 0, behind the ego's centre
+        side = jnp.where(same_way & behind & fx["veh"][None], w * ov * ov, 0.0)
         return jnp.sum(jnp.where(sel, g * g, 0.0)) + jnp.sum(side)
 
     return split_rule(core, fixed)
