@@ -23,8 +23,9 @@ from lexsumo.sumo.polyline import _point_seg_dist, arc_lengths, join
 
 GRID_CELL = 25.0  # m, side of a spatial-grid cell
 MIN_LANE_LENGTH = 0.5  # m, shorter (degenerate internal) lanes are ignored
-# junction turns at v <= sqrt(A_LAT_COMFORT R) (RoutePath.speed_profile), the curve_speed
-# rule's (2.5 m/s² held cross's right turn at 5.4 m/s, SUMO's driver turned at 10)
+# anticipatory speed profile along a route (RoutePath.speed_profile): junction turns at
+# v <= sqrt(A_LAT_COMFORT R), the curve_speed rule's lateral acceleration (2.5 m/s² held
+# cross's right turn at 5.4 m/s where the rule allows 5.9 and SUMO's driver turned at 10)
 CURVED_LANE = 0.1  # rad, internal lanes whose shape turns less are straight pieces
 
 #: blinker bits (TraCI VAR_SIGNALS: 1 right, 2 left) -> SUMO link directions, preferred first
@@ -191,9 +192,11 @@ class NetworkGeometry:
         self._near: dict[tuple, np.ndarray] = {}  # (cell box, vclass) -> segment indices
 
     def _mask_for(self, vclass: str) -> np.ndarray:
-        if vclass not in self.allowed_mask:
-            self.allowed_mask[vclass] = np.array([vclass in ln.allowed for ln in self.lanes])
-        return self.allowed_mask[vclass]
+        m = self.allowed_mask.get(vclass)
+        if m is None:
+            m = np.array([vclass in ln.allowed for ln in self.lanes], dtype=bool)
+            self.allowed_mask[vclass] = m
+        return m
 
     def _candidates(self, cells: tuple[int, int, int, int], vclass: str) -> np.ndarray:
         """Sorted indices of the ``vclass`` segments in grid cells ``(x0, y0, x1, y1)``
@@ -211,8 +214,9 @@ class NetworkGeometry:
             self._near[key] = idx
         return idx
 
-    def lanes_near(self, xy: np.ndarray, radius: float, vclass: str = "passenger"
-                   ) -> tuple[np.ndarray, np.ndarray]:
+    def lanes_near(
+        self, xy: np.ndarray, radius: float, vclass: str = "passenger"
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Lanes usable by ``vclass`` with some point within ``radius`` m of ``xy (2,)``.
 
         Returns ``(lane indices (n,), distances (n,) m)`` sorted by distance.
@@ -316,7 +320,8 @@ class NetworkGeometry:
     def junction_speed(self, a: str, b: str, a_lat: float = A_LAT_COMFORT) -> float:
         """Speed limit (m/s) through the junction from edge ``a`` to ``b``: the minimum
         over its internal lanes of min(SUMO's speed, sqrt(a_lat R)); inf without any."""
-        cache, key = self.__dict__.setdefault("_jspeed", {}), (a, b, a_lat)
+        cache = self.__dict__.setdefault("_jspeed", {})
+        key = (a, b, a_lat)
         if key not in cache:
             v = math.inf
             for via in self._via.get((a, b), []):

@@ -125,12 +125,18 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
     inv = 0.0 if decel == 0 else 0.5 / decel
 
     def fixed(times: Any, scene: Any) -> dict[str, Any]:
-        """Agents' centres ``(K, A, 2)``, lateral reach ``(A,)``, vehicles ``(A,)``."""
+        """Agents' centres ``(K, A, 2)``, lateral reach ``(A,)``, vehicles ``(A,)``; for
+        the front-in-lane term ``(1, A)``: heading cos / sin, half extent with the
+        margin, half lane width and which vehicles count (behind the ego's centre)."""
         d_lane = polyline_distance(scene.agent_xy, scene.lane_xy, scene.lane_mask)  # (A, L)
+        veh = scene.agent_mask & (scene.agent_kind == KIND_VEHICLE)
         return {"a_xy": agent_positions(scene, times),
-                "lat_max": 0.5 * (ego_width + scene.agent_width) + corridor,
-                "veh": scene.agent_mask & (scene.agent_kind == KIND_VEHICLE),
-                "lane_half": 0.5 * scene.lane_width[jnp.argmin(d_lane, axis=1)]}
+                "lat_max": 0.5 * (ego_width + scene.agent_width) + corridor, "veh": veh,
+                "ch": jnp.cos(scene.agent_heading)[None],
+                "sh": jnp.sin(scene.agent_heading)[None],
+                "half": (0.5 * scene.agent_length + side_margin)[None],
+                "lane_half": 0.5 * scene.lane_width[jnp.argmin(d_lane, axis=1)][None],
+                "side": (veh & (scene.agent_xy[:, 0] < 0.0))[None]}
 
     def core(states: Any, times: Any, scene: Any, fx: dict[str, Any], lane: Any) -> Any:
         a_xy = fx["a_xy"]
@@ -152,15 +158,13 @@ def safe_distance(headway: float = 1.0, d_min: float = 1.0, corridor: float = 0.
         need = jnp.maximum(0.0, headway * v + inv * (v * v - v_a * v_a))
         g = jnp.maximum(0.0, d_min + need - gap)
         # the ego's front on a same-way vehicle's lane, their extents along it overlapping
-        ch, sh = jnp.cos(scene.agent_heading)[None], jnp.sin(scene.agent_heading)[None]
+        ch, sh, half = fx["ch"], fx["sh"], fx["half"]
         qx, qy = 0.5 * ego_length * c - q[..., 0], 0.5 * ego_length * s - q[..., 1]
         along_f, lat_f = ch * qx + sh * qy, ch * qy - sh * qx  # front, vehicle's frame
-        half = 0.5 * scene.agent_length[None] + side_margin
         ov = jnp.maximum(0.0, jnp.minimum(along_f, half)
                          - jnp.maximum(along_f - ego_length, -half))
-        w = jnp.clip((fx["lane_half"][None] + 0.1 - jnp.abs(lat_f)) / 0.5, 0.0, 1.0)
-        behind = (scene.agent_xy[:, 0] < 0.0)[None]  # at t = 0, behind the ego's centre
-        side = jnp.where(same_way & behind & fx["veh"][None], w * ov * ov, 0.0)
+        w = jnp.clip((fx["lane_half"] + 0.1 - jnp.abs(lat_f)) / 0.5, 0.0, 1.0)
+        side = jnp.where(same_way & fx["side"], w * ov * ov, 0.0)
         return jnp.sum(jnp.where(sel, g * g, 0.0)) + jnp.sum(side)
 
     return split_rule(core, fixed)
