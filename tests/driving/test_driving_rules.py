@@ -211,3 +211,36 @@ def test_sidewalk_walker_gets_the_off_road_safety_distance_and_a_road_walker_the
         st, TIMES, _walker_scene(-2.7))) == 0.0
     with pytest.raises(ValueError, match="safety_ped_off_road"):
         get_rule("avoid_collision", safety_ped_off_road=-1.0)
+
+
+def test_polyline_distance_gradient_is_the_nearest_segments_as_autodiff_of_the_plain_min() -> None:
+    """The custom derivative (the nearest segment's e/|e|) equals reverse and forward
+    mode through every segment's distance and their minimum; the value is the same min."""
+    from lexsumo.driving.rules.geometry import BIG, polyline_distance
+
+    def plain(p: jax.Array, lane_xy: jax.Array) -> jax.Array:
+        a, d = lane_xy[:, :-1], lane_xy[:, 1:] - lane_xy[:, :-1]
+        q = p[..., None, None, :] - a
+        t = jnp.clip(jnp.sum(q * d, -1) / (jnp.sum(d * d, -1) + 1e-12), 0.0, 1.0)
+        e = q - t[..., None] * d
+        return jnp.min(jnp.sqrt(jnp.sum(e * e, -1) + 1e-12), axis=-1)
+
+    rng = np.random.default_rng(3)
+    lanes = jnp.asarray(np.cumsum(rng.normal(0.0, 3.0, (5, 7, 2)) + [4.0, 0.0], axis=1))
+    mask = jnp.asarray([True, True, True, True, False])
+    pts = jnp.asarray(rng.normal(0.0, 12.0, (6, 4, 2)))  # some beyond the polylines' ends
+    got = polyline_distance(pts, lanes, mask)
+    np.testing.assert_array_equal(got[..., :4], plain(pts, lanes)[..., :4])
+    np.testing.assert_array_equal(got[..., 4], BIG)  # the masked lane
+    w = jnp.asarray(rng.normal(size=(6, 4, 4)))
+
+    def loss(f):  # noqa: ANN001, ANN202
+        return lambda p: jnp.sum(w * f(p)[..., :4] ** 2)
+
+    g_new = jax.grad(loss(lambda p: polyline_distance(p, lanes, mask)))(pts)
+    g_ref = jax.grad(loss(lambda p: plain(p, lanes)))(pts)
+    np.testing.assert_allclose(g_new, g_ref, rtol=1e-9, atol=1e-9)
+    tangent = jnp.asarray(rng.normal(size=pts.shape))
+    _, j_new = jax.jvp(lambda p: polyline_distance(p, lanes, mask)[..., :4], (pts,), (tangent,))
+    _, j_ref = jax.jvp(lambda p: plain(p, lanes)[..., :4], (pts,), (tangent,))
+    np.testing.assert_allclose(j_new, j_ref, rtol=1e-9, atol=1e-9)

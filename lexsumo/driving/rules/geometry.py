@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 
 BIG = 1e3  # m, distance used for padded (invalid) lanes
@@ -81,14 +82,41 @@ def polyline_distance(p: Any, lane_xy: Any, lane_mask: Any) -> Any:
 
     ``lane_xy (L, P, 2)``, ``lane_mask (L,)`` bool; invalid lanes get ``BIG``. Beyond a
     polyline's ends the distance is to the end point, so off-the-end counts as away.
+    Differentiable in ``p`` only (the lanes are data): the derivative is the nearest
+    segment's ``e / |e|`` (``e`` the point minus its projection), without reverse mode
+    through every segment's distance and their minimum.
     """
-    a = lane_xy[:, :-1, :]  # (L, P-1, 2)
+    a = lane_xy[:, :-1, :]  # (L, S, 2)
     d = lane_xy[:, 1:, :] - a
-    dd = dot2(d, d) + 1e-12  # (L, P-1)
-    q = p[..., None, None, :] - a  # (..., L, P-1, 2)
-    t = jnp.clip(dot2(q, d) / dd, 0.0, 1.0)
-    dist = safe_norm(q - t[..., None] * d)  # (..., L, P-1)
-    return jnp.where(lane_mask, min_last(dist), BIG)
+    return jnp.where(lane_mask, _segments_min(p, a, d), BIG)
+
+
+def _offsets(p: Any, a: Any, d: Any) -> tuple[Any, Any]:
+    """Points ``p (..., 2)`` minus their projections on segments ``a + [0, 1] d``
+    (``(L, S, 2)`` each): ``(ex, ey)``, each ``(..., L, S)``."""
+    q = p[..., None, None, :] - a
+    t = jnp.clip(dot2(q, d) / (dot2(d, d) + 1e-12), 0.0, 1.0)
+    return q[..., 0] - t * d[..., 0], q[..., 1] - t * d[..., 1]
+
+
+@jax.custom_jvp
+def _segments_min(p: Any, a: Any, d: Any) -> Any:
+    ex, ey = _offsets(p, a, d)  # sqrt is monotonic: the root of the least square is exact
+    return jnp.sqrt(min_last(ex * ex + ey * ey + 1e-12))
+
+
+@_segments_min.defjvp
+def _segments_min_jvp(primals: tuple, tangents: tuple) -> tuple[Any, Any]:
+    p, a, d = primals
+    ex, ey = _offsets(p, a, d)
+    sq = ex * ex + ey * ey + 1e-12
+    best, bx, by = sq[..., 0], ex[..., 0], ey[..., 0]  # the first nearest segment's
+    for i in range(1, sq.shape[-1]):
+        nearer = sq[..., i] < best
+        best = jnp.where(nearer, sq[..., i], best)
+        bx, by = jnp.where(nearer, ex[..., i], bx), jnp.where(nearer, ey[..., i], by)
+    dist, dp = jnp.sqrt(best), tangents[0]
+    return dist, (bx * dp[..., None, 0] + by * dp[..., None, 1]) / dist
 
 
 def outside_areas(p: Any, area_xy: Any, area_mask: Any) -> Any:
