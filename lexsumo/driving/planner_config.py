@@ -8,6 +8,7 @@ Re-exported by ``lexsumo.driving.planner``.
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import os
 from dataclasses import dataclass, field
 from typing import Any
@@ -118,6 +119,10 @@ class PlannerConfig:
     first); an entry may be a list of such tables: rules of equal priority forming one
     level (violations summed), e.g. ``[{name="a"}, [{name="b"}, {name="c"}]]``;
     ``rule_modules``: modules imported first (they register user rules);
+    ``rule_params``: ``{rule name: {param: value}}`` merged into that rule's table of the
+    rulebook in use (e.g. ``{"curve_speed": {"a_lat_max": 6.0}}`` on a preset); a name not
+    in the rulebook is a ValueError, a parameter its rule does not take one when the
+    planner is built;
     ``lambda0`` (λ_0 > 0), ``rho`` (ρ > 1), ``max_iter`` (>= 1): None = the method's
     default (``METHOD_OPTIONS``); a method that does not use one (``preemptive``: none of
     them; ``weighted-sum``/``dws``: lambda0, rho) rejects it with a ValueError;
@@ -141,6 +146,7 @@ class PlannerConfig:
     rules: tuple[dict[str, Any], ...] | None = None
     rulebook: str | None = None
     rule_modules: tuple[str, ...] = ()
+    rule_params: dict[str, dict[str, Any]] = field(default_factory=dict)
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     warm_start: bool = False
     substeps: int = 5
@@ -194,6 +200,7 @@ class PlannerConfig:
         if isinstance(mods, str) or not all(isinstance(m, str) for m in mods):
             raise ValueError("planner.rule_modules: expected a list of module names")
         object.__setattr__(self, "rule_modules", tuple(mods))
+        self._check_rule_params()
         try:
             object.__setattr__(self, "vehicle", VehicleParams.from_dict(self.vehicle))
         except (TypeError, ValueError) as exc:
@@ -204,6 +211,23 @@ class PlannerConfig:
             raise ValueError(f"planner.warm_start: expected true or false, got "
                              f"{self.warm_start!r}")
         self._check_solver_fields()
+
+    def _check_rule_params(self) -> None:
+        rp = self.rule_params
+        if not isinstance(rp, dict):
+            raise ValueError("planner.rule_params: expected a table {rule name = {param = value}}")
+        names = [r["name"] for r in self._specs()]
+        for name, params in rp.items():
+            if name not in names:
+                raise ValueError(f"planner.rule_params.{name}: no rule {name!r} in the "
+                                 f"rulebook (its rules: {', '.join(names)})")
+            if not isinstance(params, dict) or "name" in params:
+                raise ValueError(f"planner.rule_params.{name}: expected a table of "
+                                 f"parameters (param = value), got {params!r}")
+        object.__setattr__(self, "rule_params", {k: dict(v) for k, v in rp.items()})
+
+    def _specs(self) -> tuple[dict[str, Any], ...]:
+        return tuple(r2 for r in self.rules for r2 in (r if isinstance(r, tuple) else (r,)))
 
     def _check_solver_fields(self) -> None:
         """lambda0 / rho / max_iter / solver_options: values, and used by the method."""
@@ -240,9 +264,26 @@ class PlannerConfig:
 
     @property
     def rule_specs(self) -> tuple[dict[str, Any], ...]:
-        """The rule tables flattened in rulebook order (a level's list expanded)."""
-        return tuple(r2 for r in self.rules
-                     for r2 in (r if isinstance(r, tuple) else (r,)))
+        """The rule tables flattened in rulebook order (a level's list expanded), each with
+        its ``rule_params`` merged in."""
+        return tuple({**r, **self.rule_params.get(r["name"], {})} for r in self._specs())
+
+    def rule_param(self, name: str, key: str) -> Any:
+        """Parameter ``key`` of rule ``name`` in this rulebook: its table's value, else its
+        factory's default; None if the rulebook has no such rule or parameter."""
+        spec = next((r for r in self.rule_specs if r["name"] == name), None)
+        if spec is None:
+            return None
+        if key in spec:
+            return spec[key]
+        from lexsumo.core.rulebook import rule_factory
+
+        factory = rule_factory(name)
+        try:
+            par = inspect.signature(factory).parameters.get(key) if factory else None
+        except (TypeError, ValueError):
+            par = None
+        return None if par is None or par.default is inspect.Parameter.empty else par.default
 
     @property
     def rule_levels(self) -> tuple[tuple[int, ...], ...]:

@@ -70,7 +70,7 @@ def _check_rules(file: Any, config: Any) -> None:
     import importlib
 
     import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
-    from lexsumo.core.rulebook import rule_factory, rule_names
+    from lexsumo.core.rulebook import get_rule, rule_factory, rule_names
 
     for m in config.rule_modules:
         try:
@@ -82,3 +82,9 @@ def _check_rules(file: Any, config: Any) -> None:
         if rule_factory(spec["name"]) is None:
             raise ValueError(f"{file}: key 'planner.rules' entry {i}: unknown rule "
                              f"{spec['name']!r} (valid: {', '.join(rule_names())})")
+        params = {k: v for k, v in spec.items() if k not in ("name", "scale")}
+        try:  # the factory checks its parameters (nothing is compiled)
+            get_rule(spec["name"], **params)
+        except ValueError as exc:
+            key = "planner.rule_params" if spec["name"] in config.rule_params else "planner.rules"
+            raise ValueError(f"{file}: key '{key}' ({spec['name']}): {exc}") from None

@@ -183,7 +183,8 @@ def _check_demand_ego(scn: Scenario) -> None:
 
 
 #: ``--set`` keys a ``-c`` run takes (besides ``planner.<key>``)
-SUMOCFG_SET_KEYS = ("planner.<key>", "rules", "perception.radius", "ego.id")
+SUMOCFG_SET_KEYS = ("planner.<key>", "rules", "rules.<rule>.<param>", "perception.radius",
+                    "ego.id")
 
 
 def sumocfg_overrides(overrides: dict[str, Any], table: dict[str, Any], radius: float,
@@ -196,6 +197,8 @@ def sumocfg_overrides(overrides: dict[str, Any], table: dict[str, Any], radius: 
         parts = key.split(".")
         if parts[0] == "rules" and len(parts) == 1:
             parts = ["planner", "rules"]
+        elif parts[0] == "rules" and len(parts) == 3:  # one parameter of one rule
+            parts = ["planner", "rule_params", *parts[1:]]
         if parts[0] == "planner" and len(parts) >= 2 and all(parts):
             node = table
             for part in parts[1:-1]:

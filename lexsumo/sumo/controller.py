@@ -64,7 +64,7 @@ from lexsumo.sumo.observe_process import RemoteObserver
 from lexsumo.sumo.observer import Observer, make_record, observe_step
 from lexsumo.sumo.pedestrians import Jaywalker
 from lexsumo.sumo.perceive import Perception
-from lexsumo.sumo.route import RoutePath, sight_radius
+from lexsumo.sumo.route import RoutePath, sight_radius, turn_a_lat
 from lexsumo.sumo.signals import stop_lines
 
 __all__ = ["EgoController", "EgoFault", "make_planner"]
@@ -201,7 +201,7 @@ class EgoController:
         self.radius = sight_radius(self.radius, self.route, self.length, self.params.v_max)
         self.perception = Perception(self.sumo, self.net, self.ego_id, self.route, self.radius,
                                      self.vclass, (self.length, self.width),
-                                     float(getattr(cfg, "horizon", 1.5)))
+                                     float(getattr(cfg, "horizon", 1.5)), turn_a_lat(cfg))
         self.perception.stop_walls = "traffic_light" not in self.rule_names  # paper: walls
         self.perception.areas = any(r.get("name") == "drivable_area" and r.get("areas")
                                     for r in getattr(cfg, "rule_specs", ()))

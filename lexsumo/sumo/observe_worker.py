@@ -37,7 +37,7 @@ class _Worker:
         from lexsumo.sumo.network import load_network
         from lexsumo.sumo.observer import Observer, make_record
         from lexsumo.sumo.perceive import Perception
-        from lexsumo.sumo.route import RoutePath
+        from lexsumo.sumo.route import RoutePath, turn_a_lat
         from lexsumo.sumo.snapshot import ReplaySumo
 
         self.net = load_network(setup["network"])
@@ -47,7 +47,7 @@ class _Worker:
         self.size = setup["size"]
         per = self.perception = Perception(self.sumo, self.net, setup["ego_id"], self.route,
                                            setup["radius"], setup["vclass"], self.size,
-                                           setup["horizon"])
+                                           setup["horizon"], turn_a_lat(setup["planner"]))
         per.stop_walls, per.areas = setup["stop_walls"], setup["areas"]
         self.planner = make_planner(setup["planner"])
         self.observer = Observer(self.planner, setup["params"])

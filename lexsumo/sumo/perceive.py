@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from lexsumo.driving.scene import (
+    A_LAT_COMFORT,
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
     LANE_POINTS,
@@ -84,9 +85,11 @@ class Perception:
         vclass: str = "passenger",
         ego_size: tuple[float, float] = (5.0, 1.8),
         horizon: float = 1.5,
+        a_lat: float | None = None,
     ) -> None:
         self.sumo, self.net, self.ego_id, self.route = sumo, net, ego_id, route
         self.radius, self.vclass = float(radius), vclass
+        self.a_lat = A_LAT_COMFORT if a_lat is None else float(a_lat)  # m/s², turn speeds
         self.ok_lanes = net.route_lanes(route.edges, strict=True)
         self._route_profile()
         self.stop_walls = True  # pass the controller's red-light walls (paper rulebook)
@@ -130,7 +133,7 @@ class Perception:
         """Anticipatory speed profile of the route (``RoutePath.speed_profile``) and the
         route arc-length spans of its lanes: every lane of a route edge spans that edge's
         piece, every internal lane joining two route edges the junction's piece."""
-        self._prof_s, self._prof_v = self.route.speed_profile()
+        self._prof_s, self._prof_v = self.route.speed_profile(self.a_lat)
         spans: dict[int, list[tuple[float, float]]] = {}
         for e, _, s0, s1 in self.route.edge_spans:
             for k in self.net.edge_lanes.get(e, []):

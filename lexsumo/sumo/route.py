@@ -7,6 +7,7 @@ arrival detection and route extension. World frame, m; speeds m/s.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -19,6 +20,15 @@ LOOKAHEAD = 80.0  # m of route ahead considered
 PROFILE_DS = 0.5  # m, sample spacing of the profile
 SIGHT_DECEL = 6.0  # m/s², the braking that sets the speed on sight (``v_sight``): a_min
 SIGHT_RADIUS_MAX = 150.0  # m: the radius grows at most to this (41.6 m/s on sight)
+
+
+def turn_a_lat(config: Any) -> float:
+    """m/s², the lateral acceleration of the route's anticipated turn speeds: the planner
+    config's ``curve_speed`` rule's ``a_lat_max`` (``rule_params`` included), else
+    ``A_LAT_COMFORT`` (no such rule, or a planner without a PlannerConfig)."""
+    get = getattr(config, "rule_param", None)
+    v = get("curve_speed", "a_lat_max") if get is not None else None
+    return A_LAT_COMFORT if v is None else float(v)
 
 
 def v_sight(radius: float, length: float) -> float:

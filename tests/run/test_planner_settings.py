@@ -102,3 +102,27 @@ def test_lambda0_reaches_the_time_scale_solver(tmp_path):
     default = Planner(PlannerConfig(rules=({"name": "progress"},), starts=1))
     assert default.solver.cfg.rho == METHOD_OPTIONS["time-scale"]["rho"]
     assert default.solver.cfg.lam0 == 1.0
+
+
+def test_rule_params_set_one_parameter_of_a_preset_rule() -> None:
+    cfg = PlannerConfig(rulebook="traffic", rule_params={"curve_speed": {"a_lat_max": 6.0}})
+    spec = next(r for r in cfg.rule_specs if r["name"] == "curve_speed")
+    assert spec["a_lat_max"] == 6.0 and cfg.rule_param("curve_speed", "a_lat_max") == 6.0
+    assert cfg.rulebook == "traffic" and cfg.replace(starts=2).rule_param(
+        "curve_speed", "a_lat_max") == 6.0
+    plain = PlannerConfig(rulebook="traffic")
+    assert plain.rule_param("curve_speed", "a_lat_max") == 3.0  # the factory's default
+    assert PlannerConfig().rule_param("curve_speed", "a_lat_max") is None  # paper: none
+    with pytest.raises(ValueError, match="rule_params.curv_speed: no rule"):
+        PlannerConfig(rulebook="traffic", rule_params={"curv_speed": {"a_lat_max": 6.0}})
+
+
+def test_set_rule_param_on_a_toml_run_is_checked_before_running(tmp_path, capsys):
+    path = _scenario(tmp_path)
+    out = tmp_path / "out"
+    code = main(["run", str(path), "--set", "planner.rule_params.progress.bogus=1",
+                 "--out", str(out), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and err.count("\n") == 0, err
+    assert str(path) in err and "planner.rule_params" in err and "bogus" in err, err
+    assert not out.exists()

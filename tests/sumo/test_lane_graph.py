@@ -149,3 +149,22 @@ def test_a_route_junction_lane_has_the_level_of_the_lane_it_leads_to():
     normal = net.lanes[net.lane_index["A1B1_1"]]
     assert lanes.lane_level(net, normal, True, {"A1B1_1": LANE_USABLE}, False) == LANE_USABLE
     assert lanes.lane_level(net, normal, False, {}, True) == LANE_LEAVE
+
+
+def test_turn_speeds_follow_the_curve_speed_rules_lateral_acceleration(tmp_path) -> None:
+    """``--set rules.curve_speed.a_lat_max=6`` on a -c run reaches the planner's rule and
+    the route's anticipated turn speeds (sqrt(a_lat R): sqrt(2) times the 3 m/s² ones)."""
+    from lexsumo.driving.planner_config import PlannerConfig
+    from lexsumo.run.spec import sumocfg_overrides
+    from lexsumo.sumo.route import RoutePath, turn_a_lat
+
+    table, _, _ = sumocfg_overrides({"rules.curve_speed.a_lat_max": 6.0},
+                                    {"rulebook": "traffic"}, 60.0, "auto")
+    cfg = PlannerConfig.from_dict(table)
+    assert turn_a_lat(cfg) == 6.0 and turn_a_lat(PlannerConfig(rulebook="traffic")) == 3.0
+    assert turn_a_lat(PlannerConfig()) == A_LAT_COMFORT and turn_a_lat(None) == A_LAT_COMFORT
+    net = load_network(ROOT / "networks" / "grid" / "grid.net.xml")
+    route = RoutePath(net, ["A0B0", "B0B1"], lane_k=0)
+    _, v3 = route.speed_profile(turn_a_lat(PlannerConfig(rulebook="traffic")))
+    _, v6 = route.speed_profile(turn_a_lat(cfg))
+    assert v6.min() == pytest.approx(math.sqrt(2.0) * v3.min()) and v3.min() < 8.0
