@@ -12,7 +12,9 @@ First, ``planner_speed.speed_rows``: the fast evaluation beside the reference
 compiled solve's flop count and the measured matmul rate (rows under ``"speed"``);
 ``cliff_rows``: the 16 -> 32 agent plan time before/after the avoid_collision fix
 (``"cliff"``); ``evaluate_motion_rows``: ms per ``Planner.evaluate_motion`` call on the
-16-agent scene before/after (``"evaluate_motion"``).
+16-agent scene before/after (``"evaluate_motion"``); ``rulebook_rows``: the paper and the
+traffic rulebook (what ``-c`` runs plan with) on the 16-agent scene, exact corner
+distances as before stop 27 beside now (``"rulebooks"``).
 
 Rows: ``method, case, starts, agents, steps, median_ms, p99_ms, min_rank_share,
 cpu_median_ms`` (process CPU time per plan, 16-agent row only: the machine is shared, so
@@ -54,6 +56,7 @@ def main(args: Any) -> int:
     from lexsumo.bench.planner_speed import (
         cliff_rows,
         evaluate_motion_rows,
+        rulebook_rows,
         sixteen_agent_case,
         sixteen_agent_scene,
         speed_rows,
@@ -62,6 +65,7 @@ def main(args: Any) -> int:
     speed = speed_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     cliff = cliff_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     evm = evaluate_motion_rows(sixteen_agent_scene(), reps=10 if quick else 30)
+    books = rulebook_rows(sixteen_agent_scene(), reps=8 if quick else 24)
     rows: list[dict[str, Any]] = []
     for method in METHODS:
         planner = Planner(case_planner_config(method))
@@ -92,7 +96,7 @@ def main(args: Any) -> int:
     if getattr(args, "json", None):
         with open(args.json, "w") as fh:
             json.dump({"speed": speed, "cliff": cliff, "evaluate_motion": evm,
-                       "cases": rows}, fh, indent=1)
+                       "rulebooks": books, "cases": rows}, fh, indent=1)
     return 0
 
 

@@ -55,6 +55,65 @@ def pre_fix_rules() -> Iterator[None]:
          _geometry.min_last) = saved
 
 
+def _plain_polyline_distance(p: Any, lane_xy: Any, lane_mask: Any) -> Any:
+    """``polyline_distance`` as it was before stop 27: every segment's root, reverse mode
+    through all of them and their minimum."""
+    a = lane_xy[:, :-1, :]
+    d = lane_xy[:, 1:, :] - a
+    q = p[..., None, None, :] - a
+    t = jnp.clip(_geometry.dot2(q, d) / (_geometry.dot2(d, d) + 1e-12), 0.0, 1.0)
+    dist = _geometry.safe_norm(q - t[..., None] * d)
+    return jnp.where(lane_mask, _geometry.min_last(dist), _geometry.BIG)
+
+
+@contextlib.contextmanager
+def plain_polyline() -> Iterator[None]:
+    """Within the block, rules traced use :func:`_plain_polyline_distance`."""
+    saved = _driving.polyline_distance
+    _driving.polyline_distance = _plain_polyline_distance
+    try:
+        yield
+    finally:
+        _driving.polyline_distance = saved
+
+
+def rulebook_rows(scene: Any, reps: int = 20) -> list[dict[str, Any]]:
+    """Rows ``rulebook (paper|traffic), starts, variant (before|now), median wall/cpu ms,
+    flops, max_du``: the 16-agent scene planned with each rulebook (the traffic one is
+    what ``-c`` runs plan with), its exact corner distances as before stop 27 beside
+    now (:func:`plain_polyline`), interleaved."""
+    ps, plans = {}, {}
+    for book in ("paper", "traffic"):
+        for starts in (1, 8):
+            cfg = case_planner_config("time-scale", starts=starts).replace(
+                rules=None, rulebook=book)
+            for v in ("before", "now"):
+                p = Planner(cfg)
+                with plain_polyline() if v == "before" else contextlib.nullcontext():
+                    plans[book, starts, v] = p.plan(scene)  # compiles
+                ps[book, starts, v] = p
+    t: dict[Any, tuple[list[float], list[float]]] = {k: ([], []) for k in ps}
+    for i in range(reps):
+        for k, p in ps.items():
+            if k[1] > 1 and i % 4:
+                continue
+            w0, c0 = time.perf_counter(), time.process_time()
+            p.plan(scene)
+            t[k][0].append((time.perf_counter() - w0) * 1e3)
+            t[k][1].append((time.process_time() - c0) * 1e3)
+    rows = []
+    for (book, starts, v), (wall, cpu) in t.items():
+        du = float(np.abs(plans[book, starts, v].u - plans[book, starts, "now"].u).max())
+        rows.append({"rulebook": book, "starts": starts, "variant": v, "agents": 16,
+                     "median_ms": float(np.median(wall)), "cpu_median_ms": float(np.median(cpu)),
+                     "flops": solve_flops(ps[book, starts, v], scene), "max_du": du})
+        r = rows[-1]
+        print(f"rulebook={book:>7} starts={starts} {v:>6} median={r['median_ms']:7.2f} ms "
+              f"cpu={r['cpu_median_ms']:7.2f} ms flops={r['flops']:.3g} "
+              f"max|du| vs now={du:.1e}", flush=True)
+    return rows
+
+
 def matmul_gflops(n: int = 256, reps: int = 20) -> float:
     """Measured float64 matmul rate (GFLOP/s, process CPU time) of an ``n x n`` product."""
     a = jnp.asarray(np.random.default_rng(0).standard_normal((n, n)))

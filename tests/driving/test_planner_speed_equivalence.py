@@ -154,3 +154,18 @@ def test_evaluate_motion_equals_the_host_path(book) -> None:
     for k, val in ref.items():
         assert abs(after[k] - val) <= 1e-12 + 1e-12 * abs(val), (k, after[k], val)
     assert "avoid_collision" in checked and "drivable_area" in checked
+
+
+def test_traffic_decisions_equal_those_of_the_plain_corner_distances() -> None:
+    """drivable_area's exact corner distances with the custom derivative (stop 27) plan
+    what reverse mode through every segment and their minimum planned."""
+    from lexsumo.bench.planner_speed import plain_polyline
+
+    cfg = {"rulebook": "traffic", "starts": 2}
+    old, new = Planner(cfg), Planner(cfg)
+    for scene in _scenes()[:2]:
+        with plain_polyline():
+            a = old.plan(scene)
+        b = new.plan(scene)
+        assert a.rank == b.rank
+        np.testing.assert_allclose(b.u, a.u, rtol=0, atol=1e-9)
