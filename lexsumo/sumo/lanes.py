@@ -1,5 +1,6 @@
-"""SUMO's lane graph for the traffic rules: drivable lanes, stop lines, conflict zones,
-pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the ego frame.
+"""SUMO's lane graph for the traffic rules: drivable lanes, stop lines, pedestrians by
+lane type (conflict zones: :mod:`lexsumo.sumo.zones`). World frame, m, s, rad; the Scene
+gets these in the ego frame.
 
 * ``best_lane_ok``: ``vehicle.getBestLanes`` - a lane of the current edge is a route
   lane if the route continues from it; one it does not continue from is usable if the
@@ -9,10 +10,6 @@ pedestrians by lane type. World frame, m, s, rad; the Scene gets these in the eg
   line at its end with the state of its link towards the route (any red link when the
   route does not continue from it); active on red, or on yellow while a stop at
   ``COMFORT_DECEL`` is still possible.
-* ``yield_zones``: the ego's next links (``vehicle.getNextLinks``) without priority:
-  each foe internal lane (``lane.getInternalFoes``) with a vehicle approaching on it or
-  its incoming lane gives a zone at the crossing point over the foe's predicted time
-  in it; pedestrians on a crossing of the route close it for the whole horizon.
 * ``person_on_road``: 1 on a crossing or a vehicle lane, 0 on a sidewalk /
   walking area, -1 when the person stands off its SUMO lane (a scripted jaywalker).
 """
@@ -35,8 +32,6 @@ STICKY_PAST = 1.0  # m past its line up to which a light SUMO dropped still bind
 STOP_BACK = 1.0  # m: a stop line lies this far before its lane's end (SUMO maps a front
 # bumper at the very end onto the junction and counts the light as passed)
 COMFORT_DECEL = 3.0  # m/s², a yellow light binds only if stopping needs less
-ZONE_RADIUS = 2.0  # m, conflict zone around a crossing point of two internal lanes
-CLEAR_TIME = 2.0  # s, a zone closes this long before a prioritised foe arrives
 RED = ("r", "u")
 JUNCTION_LANES = 3  # internal lanes of one junction kept before the lanes beyond it
 
@@ -277,77 +272,6 @@ def stop_line_rows(sumo: Any, net: NetworkGeometry, ego_id: str, route_edges: li
             out += rows
         else:
             del memory[tid]
-    return out
-
-
-def _crossing(p: np.ndarray, q: np.ndarray) -> np.ndarray | None:
-    """First intersection point of polylines ``p (n, 2)`` and ``q (m, 2)``, else None."""
-    for i in range(len(p) - 1):
-        a, r = p[i], p[i + 1] - p[i]
-        for j in range(len(q) - 1):
-            c, s = q[j], q[j + 1] - q[j]
-            den = r[0] * s[1] - r[1] * s[0]
-            if abs(den) < 1e-9:
-                continue
-            d = c - a
-            t = (d[0] * s[1] - d[1] * s[0]) / den
-            u = (d[0] * r[1] - d[1] * r[0]) / den
-            if 0.0 <= t <= 1.0 and 0.0 <= u <= 1.0:
-                return a + t * r
-    return None
-
-
-def yield_zones(sumo: Any, net: NetworkGeometry, ego_id: str, vehicles: dict[str, tuple],
-                radius: float, cache: dict) -> list[dict]:
-    """World-frame zones (``xy``, ``radius``, ``t0``, ``t1`` s) the ego must keep out of.
-
-    ``vehicles``: id -> (lane id, x, y, speed m/s, length m) of the perceived vehicles."""
-    try:
-        links = sumo.vehicle.getNextLinks(ego_id)
-    except Exception:  # noqa: BLE001
-        return []
-    out: list[dict] = []
-    dist = 0.0
-    for lk in links[:2]:
-        via, prio = lk[4], bool(lk[1])
-        dist += float(lk[7]) if len(lk) > 7 else 0.0
-        if prio or not via or via not in net.lane_index or dist > radius:
-            continue
-        foes = cache.get(via)
-        if foes is None:
-            foes = cache[via] = [f for f in sumo.lane.getInternalFoes(via) if f in net.lane_index]
-        mine = net.lanes[net.lane_index[via]].shape
-        for f in foes:
-            fl = net.lanes[net.lane_index[f]]
-            pt = _crossing(mine, fl.shape)
-            pt = fl.shape[-1] if pt is None else pt
-            feeders = net.via_from.get(f, ())
-            for _vid, (lane, x, y, v, ln) in vehicles.items():
-                if lane != f and lane not in feeders:
-                    continue
-                d = float(np.hypot(x - pt[0], y - pt[1]))
-                vv = max(v, 0.1)
-                if v < 0.5 and lane != f:
-                    continue  # waiting before its stop line: not predicted to enter
-                t0 = max(0.0, (d - ZONE_RADIUS - 0.5 * ln) / vv - CLEAR_TIME)
-                t1 = (d + ZONE_RADIUS + 0.5 * ln) / vv
-                out.append({"xy": pt, "radius": ZONE_RADIUS, "t0": t0, "t1": t1})
-    return out
-
-
-def crossing_zones(net: NetworkGeometry, route_xy: np.ndarray, persons: dict[str, str]
-                   ) -> list[dict]:
-    """Zones where the route crosses a crossing with a person on it (``persons``: id ->
-    lane id), closed over the whole horizon."""
-    out = []
-    for lane in set(persons.values()):
-        c = net.crossings.get(lane)
-        if c is None:
-            continue
-        shape, width = c
-        pt = _crossing(route_xy, shape)
-        if pt is not None:
-            out.append({"xy": pt, "radius": 0.5 * width + 0.5, "t0": 0.0, "t1": 1e9})
     return out
 
 

@@ -86,6 +86,9 @@ class NetworkGeometry:
         self.junction_shapes: dict[str, np.ndarray] = {
             n.getID(): np.asarray(n.getShape(), dtype=float)[:, :2] for n in net.getNodes()
             if len(n.getShape()) >= 3}
+        # junctions SUMO's drivers cross without yielding (no foes, every link major)
+        self.unregulated = frozenset(n.getID() for n in net.getNodes()
+                                     if n.getType() == "unregulated")
         self._read_lanes(net)
         self._read_connections(net)
         self._build_grid()
@@ -371,9 +374,7 @@ class NetworkGeometry:
             b = self.lanes[self.edge_lanes[nxt][0]].shape
             h1 = math.atan2(b[1, 1] - b[0, 1], b[1, 0] - b[0, 0])
             turn = abs((h1 - h0 + math.pi) % (2 * math.pi) - math.pi)
-            if turn > 2.8:  # a U-turn is no continuation
-                continue
-            if turn < best_turn:
+            if turn < best_turn and turn <= 2.8:  # a U-turn is no continuation
                 best, best_turn = nxt, turn
         return best
 
@@ -393,8 +394,6 @@ def load_network(path: str | os.PathLike) -> NetworkGeometry:
     if not p.is_file():
         raise ValueError(f"network file not found: {p}")
     key = (str(p.resolve()), p.stat().st_mtime)
-    net = _CACHE.get(key)
-    if net is None:
-        net = NetworkGeometry(p)
-        _CACHE[key] = net
-    return net
+    if key not in _CACHE:
+        _CACHE[key] = NetworkGeometry(p)
+    return _CACHE[key]

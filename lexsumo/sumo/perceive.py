@@ -1,8 +1,7 @@
 """Perception: SUMO state around the ego -> local-frame :class:`lexsumo.driving.scene.Scene`.
 
-Lanes come from the cached sumolib geometry (:mod:`lexsumo.sumo.network`), never
-from SUMO calls; agents come from two context subscriptions on the ego (vehicles
-and persons within ``radius``), i.e. one batched read per step.
+Lanes come from the cached sumolib geometry (:mod:`lexsumo.sumo.network`), agents from
+two context subscriptions on the ego (vehicles and persons within ``radius``): one read.
 
 Speed limits: lanes of the ego's route get the anticipatory limit of
 ``RoutePath.speed_profile`` (a turn ahead lowers the limit so that a comfortable
@@ -47,6 +46,7 @@ from lexsumo.sumo.lanechoice import SpeedGain
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.route import RoutePath, v_sight
 from lexsumo.sumo.windows import extended_lanes, lane_windows, meets
+from lexsumo.sumo.zones import crossing_zones, yield_zones
 
 __all__ = ["Perceived", "Perception"]
 
@@ -380,13 +380,13 @@ class Perception:
                                          front if first else None, self._waived)
         vehicles = {a.id: (a.lane, a.x, a.y, math.hypot(a.vx, a.vy), a.length)
                     for a in agents if a.kind == KIND_VEHICLE}
-        zones = lanegraph.yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,
-                                      self._foe_cache)
+        zones = yield_zones(self.sumo, self.net, self.ego_id, vehicles, self.radius,
+                            self._foe_cache, (ego.x, ego.y, ego.v, self.ego_size[0]))
         s_ego = self.route._last_s
         sel = (self.route.s >= s_ego - 5.0) & (self.route.s <= s_ego + 40.0)
         persons = {a.id: a.lane for a in agents if a.kind == KIND_PEDESTRIAN and a.lane}
         if persons and sel.sum() >= 2:
-            zones += lanegraph.crossing_zones(self.net, self.route.xy[sel], persons)
+            zones += crossing_zones(self.net, self.route.xy[sel], persons)
         for st in stops:
             st["xy"] = world_to_local(ego, st["xy"])
             st["heading"] = math.remainder(st["heading"] - ego.yaw, 2 * math.pi)

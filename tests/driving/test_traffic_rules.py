@@ -126,19 +126,47 @@ def test_safe_distance_curve_speed_right_of_way():
     assert float(row(stop, t, zone)) == 0.0
 
 
-def test_red_light_binds_from_the_braking_distance_not_only_at_the_line():
-    # 13.9 m/s, line 30 m ahead: the front reaches x = 23 m within the horizon, short of
-    # the line, but a stop at 4.5 m/s² from the last sample needs 21 m more
-    stop = [{"xy": (30.0, 0.0), "heading": 0.0, "half_width": LANE_W / 2, "active": 1.0}]
-    scene = make_scene(_lanes(1), [], (60, 0), 13.9, stops=stop)
-    fn = _rule("traffic_light")
+def _binds_from_the_braking_distance(name: str, scene) -> None:
+    """13.9 m/s towards a red line / closed zone ``scene`` holds 30-35 m ahead: coasting
+    violates ``name`` (the braking distance from the horizon's end), the rule without a
+    braking distance (decel 0) does not, braking at 4.5 m/s² from t = 0 does not."""
+    fn = _rule(name)
     coast, t = _straight(13.9)
     assert float(fn(coast, t, scene)) > 0.0
-    assert float(_rule("traffic_light", decel=0.0)(coast, t, scene)) == 0.0  # the old rule
+    assert float(_rule(name, decel=0.0)(coast, t, scene)) == 0.0  # the old rule
     v = np.maximum(13.9 - 4.5 * np.asarray(t), 0.0)  # braking at 4.5 m/s² from t = 0
     x = np.cumsum(v * 0.1)
     brake = jnp.asarray(np.stack([x, 0 * x, 0 * x, v], axis=1))
     assert float(fn(brake, t, scene)) == 0.0
+    with pytest.raises(ValueError, match="decel"):
+        _rule(name, decel=-1.0)
+
+
+def test_a_closed_zone_binds_from_the_braking_distance_not_only_at_its_edge():
+    # a zone 35 m ahead closed over the whole horizon: the coasting ego stays 12 m short
+    # of it within the 1.5 s, but a stop at 4.5 m/s² from there needs 21 m
+    zone = {"xy": (35.0, 0.0), "radius": 3.0, "t0": 0.0, "t1": 9.0}
+    _binds_from_the_braking_distance(
+        "right_of_way", make_scene(_lanes(1), [], (60, 0), 13.9, zones=[zone]))
+    # the braking distance counts towards a zone ahead of the capsule's front end
+    # (4.5 m long, 1.8 m wide: at x + 1.35 m), not to one the ego has reached
+    fn = _rule("right_of_way")
+    st, tt = jnp.asarray([[18.0, 0.0, 0.0, 13.9]]), jnp.asarray([1.0])
+    beside = dict(zone, radius=2.0)  # 4 m to the side: outside, braking distance aside
+    for x, binds in ((19.0, False), (21.0, True)):
+        sc = make_scene(_lanes(1), [], (60, 0), 13.9, zones=[dict(beside, xy=(x, 4.0))])
+        assert (float(fn(st, tt, sc)) > 0.0) == binds
+    # nor while the zone is open
+    later = make_scene(_lanes(1), [], (60, 0), 13.9, zones=[dict(zone, t0=2.0)])
+    assert float(fn(*_straight(13.9), later)) == 0.0
+
+
+def test_red_light_binds_from_the_braking_distance_not_only_at_the_line():
+    # 13.9 m/s, line 30 m ahead: the front reaches x = 23 m within the horizon, short of
+    # the line, but a stop at 4.5 m/s² from the last sample needs 21 m more
+    stop = [{"xy": (30.0, 0.0), "heading": 0.0, "half_width": LANE_W / 2, "active": 1.0}]
+    _binds_from_the_braking_distance(
+        "traffic_light", make_scene(_lanes(1), [], (60, 0), 13.9, stops=stop))
 
 
 def test_progress_rate_target_does_not_rise_with_a_faster_lane_ahead():

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from lexsumo.driving.scene import A_LAT_COMFORT, LANE_LEAVE, LANE_ROUTE, LANE_USABLE
-from lexsumo.sumo import lanes
+from lexsumo.sumo import lanes, zones
 from lexsumo.sumo.network import load_network
 from lexsumo.sumo.session import sumo_home
 
@@ -168,3 +168,64 @@ def test_turn_speeds_follow_the_curve_speed_rules_lateral_acceleration(tmp_path)
     _, v3 = route.speed_profile(turn_a_lat(PlannerConfig(rulebook="traffic")))
     _, v6 = route.speed_profile(turn_a_lat(cfg))
     assert v6.min() == pytest.approx(math.sqrt(2.0) * v3.min()) and v3.min() < 8.0
+
+
+class _Links:
+    """A fake libsumo for ``zones.yield_zones``: the ego's lane and next links, SUMO's
+    internal foes of each internal lane."""
+
+    def __init__(self, lane, links, foes):
+        self._lane, self._links, self._foes = lane, links, foes
+        self.vehicle, self.lane = self, self
+
+    def getLaneID(self, vid):  # noqa: N802 - SUMO's names
+        return self._lane
+
+    def getNextLinks(self, vid):  # noqa: N802
+        return self._links
+
+    def getInternalFoes(self, lane):  # noqa: N802
+        return self._foes.get(lane, ())
+
+
+def test_a_roundabout_exit_is_not_closed_by_the_car_behind_the_ego():
+    # SUMO lists the roundabout's lane on around (:rW_1_0) as a foe of its exit (:rW_0_0):
+    # both leave rNrW_1, so a car behind the ego on it closed the exit and the ego stood
+    # in the roundabout at 1 s steps. A car entering from Win (:rW_2_0 merges into the
+    # circle, not into the exit) is no foe of the exit either: no zone, but the lanes
+    # from another lane that SUMO names stay foes
+    net = load_network(ROOT / "networks" / "roundabout" / "roundabout.net.xml")
+    exit_link = [("Wout_1", False, True, True, ":rW_0_0", "m", "r", 9.8)]
+    behind = {"b": ("rNrW_1", -18.0, 19.0, 7.0, 4.5)}
+    sumo = _Links("rNrW_1", exit_link, {":rW_0_0": (":rW_1_0",)})
+    assert zones.yield_zones(sumo, net, "ego", behind, 60.0, {}) == []
+    entering = {"e": ("Win_1", -45.0, -1.8, 8.0, 4.5)}
+    sumo = _Links("rNrW_1", exit_link, {":rW_0_0": (":rW_1_0", ":rW_2_0")})
+    found = zones.yield_zones(sumo, net, "ego", entering, 60.0, {})
+    assert len(found) == 1 and found[0]["t0"] < found[0]["t1"]
+
+
+def test_an_unregulated_junction_closes_the_crossing_of_a_stream_to_the_ego():
+    # grid6's gneJ14 is unregulated: SUMO gives its lanes no foes and its drivers cross
+    # without yielding. The ego's turn :gneJ14_1_0 crosses the northbound :gneJ14_3_0
+    # (from bottom_in_1) and :gneJ14_4_0 (from bottom_in_2)
+    net = load_network(sumo_home() / "tools" / "game" / "grid6" / "grid6.net.xml")
+    assert "gneJ14" in net.unregulated
+    assert sorted(zones.crossing_lanes(net, ":gneJ14_1_0")) == [":gneJ14_3_0", ":gneJ14_4_0"]
+    link = [("bottom_out_2", True, True, False, ":gneJ14_1_0", "M", "s", 3.0)]
+    foe = {"n": ("bottom_in_1", 334.8, 0.0, 12.5, 5.0)}  # 59 m before the crossing
+    ego = (340.7, 65.7, 8.0, 5.0)
+    found = zones.yield_zones(_Links("gneE30_0", link, {}), net, "ego", foe, 60.0, {}, ego)
+    assert len(found) == 1
+    z = found[0]
+    assert z["t0"] < z["t1"] and math.hypot(z["xy"][0] - 333.0, z["xy"][1] - 58.8) < 1.5
+    # standing, the ego needs longer to leave the zone: it closes earlier
+    still = zones.yield_zones(_Links("gneE30_0", link, {}), net, "ego", foe, 60.0, {},
+                              (*ego[:2], 0.0, 5.0))
+    assert still[0]["t0"] < z["t0"] and still[0]["t1"] == z["t1"]
+    # on the junction, getNextLinks lists only the links after it; the crossing binds on
+    inside = zones.yield_zones(_Links(":gneJ14_1_0", [], {}), net, "ego", foe, 60.0, {}, ego)
+    assert len(inside) == 1
+    # a prioritised link of a junction that regulates its traffic gives no zone
+    net.unregulated = frozenset()
+    assert zones.yield_zones(_Links("gneE30_0", link, {}), net, "ego", foe, 60.0, {}, ego) == []

@@ -69,20 +69,33 @@ def traffic_light(ego_length: float = 4.5, depth: float = 30.0, lat_margin: floa
     return fn
 
 
-def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8) -> RuleFn:
-    """Do not be in a conflict zone while a foe with priority is predicted in it.
+def right_of_way(ego_length: float = 4.5, ego_width: float = 1.8,
+                 decel: float = 4.5) -> RuleFn:
+    """Do not be in a conflict zone while a foe with priority is predicted in it, and stay
+    able to stop before it while it is closed.
 
-    ``Σ_k Σ_z [t0_z <= t_k <= t1_z] · max(0, r_z + w/2 - d_kz)^2`` (m²): ``d`` the
-    distance of zone z's centre to the ego's capsule axis. Zones come from SUMO's link
-    foes (vehicles on prioritised foe links, pedestrians on crossings; sumo/perceive).
+    ``Σ_k Σ_z [t0_z <= t_k <= t1_z] · max(0, r_z + w/2 + b_kz - d_kz)^2`` (m²): ``d`` the
+    distance of zone z's centre to the ego's capsule axis, ``b = ramp(along) · v_k² /
+    (2 decel)`` the braking distance (0: none) towards a zone whose centre lies ``along``
+    m past the axis's front end (``ramp`` = clip(along / 1 m, 0, 1): no braking distance
+    to a zone the ego has reached). As for ``traffic_light``, the braking distance lets
+    the 1.5 s horizon see a zone the ego reaches only after it (grid6 at 1 s steps: a
+    plan arrived at the horizon's end at the zone's edge at 10 m/s, and the next stood
+    in the foe's path). Zones come from SUMO's link foes (vehicles on prioritised foe
+    links, pedestrians on crossings; sumo/perceive).
     """
+    _positive("decel", decel, True)
+    inv = 0.0 if decel == 0 else 0.5 / decel
     half, r_e = capsule_layout(ego_length, ego_width)
 
     def fn(states: Any, times: Any, scene: Any) -> Any:
-        d = jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], -1) * half  # (K, 2)
+        hd = jnp.stack([jnp.cos(states[:, 2]), jnp.sin(states[:, 2])], -1)  # (K, 2)
+        d = hd * half
         a, b = states[:, None, :2] - d[:, None], states[:, None, :2] + d[:, None]
         dist = _point_segment(scene.zone_xy[None], a, b)  # (K, Z)
-        pen = jnp.maximum(0.0, scene.zone_radius[None] + r_e - dist)
+        along = jnp.sum((scene.zone_xy[None] - b) * hd[:, None], axis=-1)  # (K, Z)
+        brake = jnp.clip(along, 0.0, 1.0) * (inv * states[:, 3:4] ** 2)
+        pen = jnp.maximum(0.0, scene.zone_radius[None] + r_e + brake - dist)
         on = ((times[:, None] >= scene.zone_t0[None]) & (times[:, None] <= scene.zone_t1[None])
               & scene.zone_mask[None])
         return jnp.sum(jnp.where(on, pen * pen, 0.0))
