@@ -59,36 +59,30 @@ def yield_zones(sumo: Any, net: NetworkGeometry, ego_id: str, vehicles: dict[str
     standing ego which enters a zone closing in 2 s is still in it then (grid6 at 1 s: it
     crept into the zone of a stream, stood in it and planned collisions)."""
     try:
-        links = list(sumo.vehicle.getNextLinks(ego_id))
+        links = sumo.vehicle.getNextLinks(ego_id)
         cur = sumo.vehicle.getLaneID(ego_id)
     except Exception:  # noqa: BLE001
         return []
+    # (internal lane, has priority, link length m) of the next two links; on an
+    # unregulated junction the crossings of the lane the ego is on still bind
+    # (getNextLinks lists only the links after it)
+    vias = [(lk[4], bool(lk[1]), float(lk[7]) if len(lk) > 7 else 0.0) for lk in links]
     k = net.lane_index.get(cur)
     if k is not None and net.lanes[k].junction in net.unregulated:
-        # on an unregulated junction the crossings of the lane the ego is on still bind
-        # (getNextLinks lists only the links ahead of it)
-        links.insert(0, ("", True, True, True, cur, "M", "s", 0.0))
+        vias.insert(0, (cur, True, 0.0))
     out: list[dict] = []
     dist = 0.0
-    for lk in links[:2]:
-        via, prio = lk[4], bool(lk[1])
-        dist += float(lk[7]) if len(lk) > 7 else 0.0
+    for via, prio, length in vias[:2]:
+        dist += length
         if not via or via not in net.lane_index or dist > radius:
             continue
-        free = net.lanes[net.lane_index[via]].junction in net.unregulated
-        if prio and not free:
+        if prio and net.lanes[net.lane_index[via]].junction not in net.unregulated:
             continue
         foes = cache.get(via)
         if foes is None:
-            foes = cache[via] = [f for f in (crossing_lanes(net, via) if free else
-                                             sumo.lane.getInternalFoes(via))
-                                 if f in net.lane_index and not _same_source(net, via, f)]
-        mine = net.lanes[net.lane_index[via]].shape
-        for f in foes:
+            foes = cache[via] = _foes(sumo, net, via)
+        for f, pt, s_pt in foes:
             fl = net.lanes[net.lane_index[f]]
-            pt = _crossing(mine, fl.shape)
-            pt = fl.shape[-1] if pt is None else pt
-            s_pt = project(fl.shape, fl.s, pt)[0]
             leave = 0.0 if ego is None else clear_time(
                 math.hypot(pt[0] - ego[0], pt[1] - ego[1]) + ZONE_RADIUS + 0.5 * ego[3], ego[2])
             feeders = net.via_from.get(f, ())
@@ -105,6 +99,24 @@ def yield_zones(sumo: Any, net: NetworkGeometry, ego_id: str, vehicles: dict[str
                 t0 = max(0.0, (d - ZONE_RADIUS - 0.5 * ln) / vv - CLEAR_TIME - leave)
                 t1 = (d + ZONE_RADIUS + 0.5 * ln) / vv
                 out.append({"xy": pt, "radius": ZONE_RADIUS, "t0": t0, "t1": t1})
+    return out
+
+
+def _foes(sumo: Any, net: NetworkGeometry, via: str) -> list[tuple[str, np.ndarray, float]]:
+    """The foe lanes of internal lane ``via`` as (lane id, crossing point (2,) m, its arc
+    length m along the foe lane): SUMO's internal foes, every crossing lane at an
+    unregulated junction; none that leaves the same lane. Static: cached per ``via``."""
+    me = net.lanes[net.lane_index[via]]
+    ids = (crossing_lanes(net, via) if me.junction in net.unregulated
+           else sumo.lane.getInternalFoes(via))
+    out = []
+    for f in ids:
+        if f not in net.lane_index or _same_source(net, via, f):
+            continue
+        fl = net.lanes[net.lane_index[f]]
+        pt = _crossing(me.shape, fl.shape)
+        pt = fl.shape[-1] if pt is None else pt
+        out.append((f, pt, project(fl.shape, fl.s, pt)[0]))
     return out
 
 
