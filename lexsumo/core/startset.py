@@ -90,8 +90,6 @@ class StartSplit:
             self._cfg = polish_config(solver.rb.n_levels, solver.opts)
             self._select = jax.jit(self._select_best)
             self._warm = False
-        else:
-            self._finish = jax.jit(solver._finish)
 
     def _pick_rows(self, out: dict[str, Any], lo: Any, hi: Any, data: Any) -> Any:
         off, scl, *_ = self.solver._frame(lo, hi, data)
@@ -122,8 +120,8 @@ class StartSplit:
             lambda c: jax.device_get(self._rows(c[0], c[1], lo, hi, data)), c) for c in chunks]
         parts = [f.result() for f in futs]
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-        if s.method != "lex-polish":
-            return jax.device_get(self._finish(out, lo, hi, data))
+        if s.method != "lex-polish":  # the one-call solve's _finish, on the host
+            return {**out, "best": select_best(out["lv"], out["f"], s.tol)}
         plain, need = None, True
         if self._cfg.only_violated:  # the unpolished result, kept where no polish is needed
             best, need = self._select(out)

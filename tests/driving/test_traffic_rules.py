@@ -217,6 +217,9 @@ def test_junction_polygon_is_drivable_and_its_outside_distance_is_exact():
     d = np.asarray(outside_areas(p, scene.area_xy, scene.area_mask))
     assert d[0] == 0.0  # inside
     np.testing.assert_allclose(d[1:], [5.0, 3.0, np.sqrt(2.0)], atol=1e-6)
+    # the derivative: none inside, outside the unit vector away from the nearest edge
+    g = jax.grad(lambda q: jnp.sum(outside_areas(q, scene.area_xy, scene.area_mask)))(p)
+    np.testing.assert_allclose(g, [[0, 0], [1, 0], [0, -1], [-0.5**0.5, 0.5**0.5]], atol=1e-9)
     # without a polygon: BIG (the lanes decide)
     none = make_scene(_lanes(1), [], (60, 0), 5.0)
     assert float(outside_areas(p, none.area_xy, none.area_mask)[0]) >= 1e3

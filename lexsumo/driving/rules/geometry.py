@@ -123,13 +123,13 @@ def outside_areas(p: Any, area_xy: Any, area_mask: Any) -> Any:
     """Distance (m) of points ``p (..., 2)`` outside the union of the closed polygons
     ``area_xy (J, Q, 2)`` (``area_mask (J,)``) -> ``(...)``: 0 inside one, ``BIG``
     without any. Inside by the crossing number (no gradient: a point inside gets none,
-    as a satisfied rule must), outside the distance to the nearest edge."""
+    as a satisfied rule must), outside the distance to the nearest edge (the root of
+    the least square, :func:`polyline_distance`'s: the same values as every edge's
+    root and their minimum)."""
     a = area_xy
     b = jnp.roll(area_xy, -1, axis=1)  # (J, Q, 2): edge i runs a_i -> a_{i+1}
     e = b - a
-    q = p[..., None, None, :] - a  # (..., J, Q, 2)
-    t = jnp.clip(dot2(q, e) / (dot2(e, e) + 1e-12), 0.0, 1.0)
-    dist = min_last(safe_norm(q - t[..., None] * e))  # (..., J)
+    dist = _segments_min(p, a, e)  # (..., J): the nearest edge's, with its derivative
     py, px = p[..., None, None, 1], p[..., None, None, 0]
     spans = (a[..., 1] > py) != (b[..., 1] > py)  # the edge spans the point's y
     den = jnp.where(spans, e[..., 1], 1.0)
