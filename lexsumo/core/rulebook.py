@@ -16,7 +16,8 @@ This module knows nothing of driving or SUMO.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import inspect
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -33,6 +34,7 @@ __all__ = [
     "register_rule",
     "get_rule",
     "rule_names",
+    "rule_parameters",
     "rank_of_levels",
     "select_best",
 ]
@@ -281,6 +283,16 @@ def rule_names() -> list[str]:
 def rule_factory(name: str) -> Callable[..., Callable[..., Any]] | None:
     """The registered factory of ``name`` (for introspecting its parameters), or None."""
     return _REGISTRY.get(name)
+
+
+def rule_parameters(name: str) -> Mapping[str, inspect.Parameter]:
+    """The parameters of ``name``'s registered factory (``inspect.Parameter``: name,
+    default); empty if ``name`` is not registered or its factory cannot be inspected."""
+    factory = _REGISTRY.get(name)
+    try:
+        return inspect.signature(factory).parameters if factory is not None else {}
+    except (TypeError, ValueError):
+        return {}
 
 
 def get_rule(name: str, **params: Any) -> Rule:

@@ -31,7 +31,6 @@ if the solver raises or returns a non-finite decision, the Plan is the fallback
 from __future__ import annotations
 
 import importlib
-import inspect
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -41,12 +40,13 @@ import jax.numpy as jnp
 import numpy as np
 
 import lexsumo.driving.rules  # noqa: F401  (registers the driving rules)
-from lexsumo.core.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_factory
+from lexsumo.core.rulebook import RANK_TOL, Rule, Rulebook, get_rule, rule_parameters
 from lexsumo.core.solvers import make_solver
 from lexsumo.driving.dynamics import (
     VehicleParams,
     input_bounds,
     rollout_fine,
+    rollout_np,
     rollout_vec,
 )
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
@@ -123,15 +123,10 @@ def _build_rule_fn(spec: dict[str, Any], vehicle: VehicleParams) -> Any:
     scale = spec.get("scale", 1.0)
     if not isinstance(scale, int | float) or not np.isfinite(scale) or scale <= 0:
         raise ValueError(f"planner.rules[{name!r}].scale: expected a number > 0, got {scale!r}")
-    factory = rule_factory(name)
-    if factory is not None:
-        try:
-            sig = inspect.signature(factory).parameters
-        except (TypeError, ValueError):
-            sig = {}
-        for key, attr in _EGO_KEYS.items():
-            if key in sig and key not in params:
-                params[key] = getattr(vehicle, attr)
+    sig = rule_parameters(name)
+    for key, attr in _EGO_KEYS.items():
+        if key in sig and key not in params:
+            params[key] = getattr(vehicle, attr)
     fn = get_rule(name, **params).fn
     if scale == 1.0:
         return fn
@@ -288,8 +283,8 @@ class Planner:
                 iters = res.iterations
         else:
             u, viol, rank, iters, lam = res.x, res.violations, res.rank, res.iterations, res.lam
-        v0 = float(np.asarray(scene.ego_v))
-        states = np.asarray(self._rollout(jnp.asarray(u), v0))
+        # the plan's own states (display: GUI, figures) on the host
+        states = rollout_np(float(np.asarray(scene.ego_v)), u, cfg.dt, cfg.vehicle)
         if not np.isfinite(states).all():  # pragma: no cover - exact model, finite inputs
             states = np.nan_to_num(states)
         self._prev_u = np.asarray(u, float)

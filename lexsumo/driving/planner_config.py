@@ -276,13 +276,9 @@ class PlannerConfig:
             return None
         if key in spec:
             return spec[key]
-        from lexsumo.core.rulebook import rule_factory
+        from lexsumo.core.rulebook import rule_parameters
 
-        factory = rule_factory(name)
-        try:
-            par = inspect.signature(factory).parameters.get(key) if factory else None
-        except (TypeError, ValueError):
-            par = None
+        par = rule_parameters(name).get(key)
         return None if par is None or par.default is inspect.Parameter.empty else par.default
 
     @property
