@@ -143,10 +143,9 @@ def widen_agents(scene: Any, n: int) -> Any:
 def solve_flops(planner: Planner, scene: Any) -> float:
     """XLA's flop count of the planner's compiled solve on ``scene``."""
     local = planner._local(scene)
-    x0 = np.tile([planner.config.vehicle.a_min, 0.0], planner.config.steps)
-    if planner.config.starts > 1:
-        x0 = np.stack([x0, x0])
-    comp = planner.solver._fn.lower(x0, planner.lo, planner.hi, local, np.int64(0)).compile()
+    x0 = np.tile([planner.config.vehicle.a_min, 0.0], (planner.config.starts, planner.config.steps))
+    comp = planner.solver._fn.lower(x0, np.int64(1), planner.lo, planner.hi, local,
+                                    np.int64(0)).compile()
     ca = comp.cost_analysis()
     ca = ca[0] if isinstance(ca, list) else ca
     return float(ca.get("flops", np.nan))

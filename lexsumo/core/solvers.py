@@ -197,15 +197,15 @@ class Solver:
 
         return off, scl, (lo - off) / scl, (hi - off) / scl, level_fn
 
-    def _points(self, x0: Any, lo: Any, hi: Any, seed: Any) -> tuple[Any, Any]:
-        """The K start rows ``(K, n)`` and their initial λ ``(K,)`` (traceable): with
-        ``lam0_starts`` (S values), K / S points, each solved from every λ0 (row r: point
-        r mod K/S, λ0 number r div K/S)."""
+    def _points(self, x0: Any, m: Any, lo: Any, hi: Any, seed: Any) -> tuple[Any, Any]:
+        """The K start rows ``(K, n)`` and their initial λ ``(K,)`` (traceable) from the
+        first ``m`` rows of ``x0 (K, n)``: with ``lam0_starts`` (S values), K / S points,
+        each solved from every λ0 (row r: point r mod K/S, λ0 number r div K/S)."""
         if self.lam0s is None:
-            xs = start_points(x0, lo, hi, seed, self.starts, self.start_scale)
+            xs = start_points(x0, lo, hi, seed, self.starts, self.start_scale, m)
             return xs, jnp.full(self.starts, self.cfg.lam0)
         p = self.starts // len(self.lam0s)
-        xs = start_points(jnp.atleast_2d(x0)[:p], lo, hi, seed, p, self.start_scale)
+        xs = start_points(x0[:p], lo, hi, seed, p, self.start_scale, jnp.minimum(m, p))
         return (jnp.tile(xs, (len(self.lam0s), 1)),
                 jnp.repeat(jnp.asarray(self.lam0s, jnp.float64), p))
 
@@ -240,8 +240,8 @@ class Solver:
             out = polish_best(out, level_fn, off, scl, zlo, zhi, self.opts, self.rb, data)
         return out
 
-    def _run(self, x0: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
-        xs, lam0 = self._points(x0, lo, hi, seed)
+    def _run(self, x0: Any, m: Any, lo: Any, hi: Any, data: Any, seed: Any) -> dict[str, Any]:
+        xs, lam0 = self._points(x0, m, lo, hi, seed)
         return self._finish(self._solve_rows(xs, lam0, lo, hi, data), lo, hi, data)
 
     def check(self, x0: Any, data: Any = None) -> np.ndarray:
@@ -260,10 +260,15 @@ class Solver:
         if self._fn is None:
             xs = np.asarray(start_points(x0, lo, hi, int(seed), self.starts, self.start_scale))
             out = self._engine.run(xs, lo, hi, data)
-        elif self._split is not None:
-            out = self._split(x0, lo, hi, data, int(seed))
-        else:
-            out = jax.device_get(self._fn(x0, lo, hi, data, np.int64(seed)))
+        else:  # the given rows padded to K: one compile whatever their number
+            rows = np.atleast_2d(x0)
+            xp = np.zeros((self.starts, self.n_dim))
+            xp[:len(rows)] = rows
+            if self._split is not None:
+                out = self._split(xp, len(rows), lo, hi, data, int(seed))
+            else:
+                out = jax.device_get(self._fn(xp, np.int64(len(rows)), lo, hi, data,
+                                              np.int64(seed)))
         wall = (time.perf_counter() - t0) * 1e3
         return self._result(out, wall)
 

@@ -26,13 +26,18 @@ from lexsumo.core.rulebook import select_best
 __all__ = ["StartSplit", "keep_better_starts", "start_points"]
 
 
-def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> Any:
-    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(m, n)``); the others
-    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``)."""
+def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float,
+                 m: Any = None) -> Any:
+    """Starts ``(K, n)``: the first rows = clip(x0) (``x0 (n,)`` or ``(r, n)``); the others
+    uniform in finite boxes, else noisy x0[0] (the same draws as for ``x0 (n,)``: row
+    i >= 1 is draw i - 1 whatever the number of given rows).
+
+    ``m`` (traced int, optional): only the first ``m`` rows of ``x0 (K, n)`` are given,
+    the others padding; the same starts as ``x0[:m]`` without recompiling for each m."""
     x0 = jnp.atleast_2d(x0)
-    m = x0.shape[0]
+    r = x0.shape[0]
     x0c = jnp.clip(x0, lo, hi)
-    if k == m:
+    if m is None and k == r:
         return x0c
     key = jax.random.PRNGKey(seed)
     ku, kn = jax.random.split(key)
@@ -42,7 +47,11 @@ def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float) -> 
     box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
     noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
     noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
-    return jnp.concatenate([x0c, jnp.where(fin, box, noisy)[m - 1:]], axis=0)
+    draws = jnp.where(fin, box, noisy)  # (K - 1, n): row i >= 1 of the starts is draw i - 1
+    if m is None:
+        return jnp.concatenate([x0c, draws[r - 1:]], axis=0)
+    rows = jnp.concatenate([x0c[:1], draws], axis=0)  # (K, n)
+    return jnp.where((jnp.arange(k) < m)[:, None], x0c, rows)
 
 
 def keep_better_starts(out: dict[str, Any], xs: Any, lv0: Any, tol: float) -> dict[str, Any]:
@@ -75,7 +84,7 @@ def _pool(threads: int) -> ThreadPoolExecutor:
 
 
 class StartSplit:
-    """``split(x0, lo, hi, data, seed) -> out`` (host arrays, as the one-call solve's)
+    """``split(x0, m, lo, hi, data, seed) -> out`` (host arrays, as the one-call solve's)
     for a descent ``Solver`` with ``threads > 1``, or lex-polish with ``polish_when =
     "violated"`` (its polish a call of its own, run only where needed)."""
 
@@ -111,9 +120,11 @@ class StartSplit:
         off, scl, zlo, zhi, level_fn = s._frame(lo, hi, data)
         return polish_merge(out, rows, zp, level_fn, off, scl, zlo, zhi, s.opts, s.rb, data)
 
-    def __call__(self, x0: Any, lo: Any, hi: Any, data: Any, seed: int) -> dict[str, Any]:
+    def __call__(self, x0: Any, m: int, lo: Any, hi: Any, data: Any, seed: int
+                 ) -> dict[str, Any]:
         s = self.solver
-        xs, lam0 = (np.asarray(a) for a in self._points(x0, lo, hi, np.int64(seed)))
+        xs, lam0 = (np.asarray(a) for a in self._points(x0, np.int64(m), lo, hi,
+                                                         np.int64(seed)))
         chunks = zip(np.array_split(xs, s.threads), np.array_split(lam0, s.threads),
                      strict=True)
         futs = [_pool(s.threads).submit(

@@ -171,7 +171,8 @@ def test_keep_start_never_ends_worse_than_the_start() -> None:
     assert kept.rank == 1 and np.array_equal(kept.x, x0)
     two = lx.make_solver(rb, "time-scale", 2, starts=4, max_iter=2, lam0_starts=[1.0, 1e6])
     res = two(x0, *box, seed=2)
-    np.testing.assert_array_equal(two._points(x0, *box, 2)[0][:2], two._points(x0, *box, 2)[0][2:])
+    pts = two._points(np.tile(x0, (4, 1)), 1, *box, 2)[0]  # the given row, padded to K
+    np.testing.assert_array_equal(pts[:2], pts[2:])
     assert res.rank_all[0] == 0 and res.rank_all[2] == 1  # λ0 = 1e6 holds the box
     split = lx.make_solver(rb, "time-scale", 2, starts=4, max_iter=2, lam0_starts=[1.0, 1e6],
                            threads=2)(x0, *box, seed=2)
@@ -212,6 +213,30 @@ def test_solver_compiles_once_across_data_and_values() -> None:
         lx.solve(rb, np.array([0.0, k]), data=Shift(np.zeros(2), np.float64(1.0)))
     assert len(rb._solver_cache) == 1
     assert next(iter(rb._solver_cache.values())).n_traces == 1
+
+
+def test_given_start_rows_coming_and_going_never_recompile() -> None:
+    """x0 with 1..K rows is one compile (the rows padded, their number traced), and the
+    starts are those of the rows alone: the given rows, then the seed's draws."""
+    from lexsumo.core.startset import start_points
+
+    rb = lx.Rulebook([lx.Rule("a", lambda x: jnp.maximum(0.0, x[0] + x[1] - 1.0) ** 2),
+                      lx.Rule("b", lambda x: (x[0] - 2.0) ** 2 + (x[1] - 2.0) ** 2)])
+    lo, hi = np.full(2, -3.0), np.full(2, 3.0)
+    given = np.array([[0.5, 0.5], [-1.0, 2.0], [2.0, -2.0]])
+    for threads in (1, 2):
+        solver = lx.make_solver(rb, "time-scale", n_dim=2, starts=4, threads=threads)
+        for m in (1, 3, 2):
+            res = solver(given[:m], lo, hi, seed=5)
+            assert np.isfinite(res.x).all()
+        assert solver.n_traces == 1
+    padded = np.zeros((4, 2))
+    padded[:3] = given
+    for m in (1, 2, 3, 4):
+        rows = given[:m] if m < 4 else np.vstack([given, [[0.1, 0.2]]])
+        padded[:m] = rows
+        np.testing.assert_array_equal(start_points(padded, lo, hi, 5, 4, 1.0, m),
+                                      start_points(rows, lo, hi, 5, 4, 1.0))
 
 
 def test_history_records_lambda_f_rank(region_rb) -> None:  # noqa: ANN001

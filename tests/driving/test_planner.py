@@ -131,6 +131,18 @@ def test_agents_coming_and_going_never_recompile(planner: Planner) -> None:
     assert planner.solver.n_traces == traces
 
 
+def test_lanes_coming_and_going_never_recompile() -> None:
+    """The number of lane-following starts changes with the lanes near the ego; on one
+    thread (batch workers) each new number was a recompile of the whole solve (11-14 s
+    per plan on the wheel's grid6)."""
+    p = Planner(PlannerConfig.from_dict({**FAST, "starts": 4, "threads": 1}))
+    case = get_case("post-overtake")
+    for y in (0.0, 1.75, 3.5, 30.0):  # in a lane, between them, off every lane
+        plan = p.plan(perceive(case, EgoState(0.0, y, 0.0, 8.0)))
+        assert np.isfinite(plan.u).all() and not plan.fallback
+    assert p.solver.n_traces == 1
+
+
 def test_solver_failure_returns_a_finite_braking_fallback(monkeypatch, planner: Planner) -> None:
     scene = _scene(1)
 
