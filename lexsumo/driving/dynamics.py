@@ -207,15 +207,3 @@ def step_np(s: np.ndarray, a: float, delta: float, dt: float, params: VehiclePar
     ang = yaw + beta + 0.5 * dyaw
     return np.array([x + chord * cos(ang), y + chord * sin(ang), yaw + dyaw,
                      min(max(v1, 0.0), v_max)])
-
-
-def rollout_np(v0: float, u: Any, dt: float, params: VehicleParams) -> np.ndarray:
-    """:func:`rollout` from the origin at speed ``v0`` m/s on the host (:func:`step_np`,
-    numpy's functions): ``(T+1, 4)`` for ``u (2T,)`` or ``(T, 2)``; equal to the jitted
-    rollout to ~1e-12 and about 15 µs instead of a ~0.2 ms JAX dispatch for T = 3."""
-    uu = np.asarray(u, dtype=np.float64).reshape(-1, 2)
-    rows = [np.array([0.0, 0.0, 0.0, float(v0)])]
-    for a, delta in uu.tolist():
-        rows.append(step_np(rows[-1], a, delta, dt, params, libm=False))
-    return np.stack(rows)
-

@@ -46,7 +46,6 @@ from lexsumo.driving.dynamics import (
     VehicleParams,
     input_bounds,
     rollout_fine,
-    rollout_np,
     rollout_vec,
 )
 from lexsumo.driving.planner_config import PlannerConfig  # its home; imported from here too
@@ -283,8 +282,8 @@ class Planner:
                 iters = res.iterations
         else:
             u, viol, rank, iters, lam = res.x, res.violations, res.rank, res.iterations, res.lam
-        # the plan's own states (display: GUI, figures) on the host
-        states = rollout_np(float(np.asarray(scene.ego_v)), u, cfg.dt, cfg.vehicle)
+        v0 = float(np.asarray(scene.ego_v))
+        states = np.asarray(self._rollout(jnp.asarray(u), v0))
         if not np.isfinite(states).all():  # pragma: no cover - exact model, finite inputs
             states = np.nan_to_num(states)
         self._prev_u = np.asarray(u, float)
