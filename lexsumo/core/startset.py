@@ -4,11 +4,11 @@
 ``StartSplit`` solves them on ``solver.threads`` threads at once: the rows are cut into
 contiguous chunks (sizes differ by at most one), each chunk is one jitted call of the
 solver's ``_solve_rows`` on its own thread (XLA releases the GIL while it runs), and the
-best start is chosen over all rows as in the one-call solve (``_finish``: the selection in
-one more jitted call; lex-polish: its picked rows polished one per thread too, then merged
-and selected). Each start's descent is the same computation either way, so the result is
-the same; measured on 2 cores, 8 starts of the 16-agent planner: 21.6 ms in one call,
-13.4 ms as 2 x 4 (``lexsumo bench planner``, docs/SOLVERS.md).
+best start is chosen over all rows as in the one-call solve (``_finish``: the selection on
+the host, numpy ``select_best``; lex-polish: its picked rows polished one per thread too,
+then merged and selected in jitted calls). Each start's descent is the same computation
+either way, so the result is the same; measured on 2 cores, 8 starts of the 16-agent
+planner: 21.6 ms in one call, 13.4 ms as 2 x 4 (``lexsumo bench planner``, docs/SOLVERS.md).
 """
 
 from __future__ import annotations
