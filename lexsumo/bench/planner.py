@@ -56,6 +56,7 @@ def main(args: Any) -> int:
     from lexsumo.bench.planner_speed import (
         cliff_rows,
         evaluate_motion_rows,
+        floor_rows,
         rulebook_rows,
         sixteen_agent_case,
         sixteen_agent_scene,
@@ -66,6 +67,7 @@ def main(args: Any) -> int:
     cliff = cliff_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     evm = evaluate_motion_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     books = rulebook_rows(sixteen_agent_scene(), reps=8 if quick else 24)
+    floor = floor_rows(sixteen_agent_scene(), reps=10 if quick else 30)
     rows: list[dict[str, Any]] = []
     for method in METHODS:
         planner = Planner(case_planner_config(method))
@@ -96,7 +98,7 @@ def main(args: Any) -> int:
     if getattr(args, "json", None):
         with open(args.json, "w") as fh:
             json.dump({"speed": speed, "cliff": cliff, "evaluate_motion": evm,
-                       "rulebooks": books, "cases": rows}, fh, indent=1)
+                       "rulebooks": books, "floor": floor, "cases": rows}, fh, indent=1)
     return 0
 
 

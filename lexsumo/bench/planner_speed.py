@@ -277,3 +277,75 @@ def sixteen_agent_scene() -> Any:
 
     case = sixteen_agent_case()
     return perceive(case, case.ego0)
+
+
+def _loop_us(fn: Any, z0: Any, data: Any, n: int = 200, reps: int = 7) -> float:
+    """Best per-call µs of ``fn(z, data)`` in a jitted loop of ``n`` calls."""
+    out = jax.eval_shape(fn, z0, data)
+
+    @jax.jit
+    def loop(z: Any, d: Any) -> Any:
+        def body(i: Any, c: Any) -> Any:
+            return c + fn(z + 1e-12 * jnp.sum(c), d)
+        return jax.lax.fori_loop(0, n, body, jnp.zeros(out.shape))
+
+    loop(z0, data).block_until_ready()
+    best = np.inf
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        loop(z0, data).block_until_ready()
+        best = min(best, (time.perf_counter() - t0) / n * 1e6)
+    return float(best)
+
+
+def floor_rows(scene: Any, reps: int = 30) -> list[dict[str, Any]]:
+    """Row ``iterations, evaluations, value_grad_us, trial_us, floor_ms, evaluations_ms,
+    plan_ms``: a
+    one-start plan of ``scene`` with its rule evaluations counted (a debug callback in a
+    planner of its own), one value-and-gradient and one forward evaluation timed in a
+    jitted loop, the schedule's floor ``iterations x (value_grad + trial)`` and the
+    counted evaluations' time, beside the plan's median wall time (docs/SOLVERS.md,
+    "Where the evaluations go")."""
+    counted = Planner(case_planner_config("time-scale", starts=1))
+    solver, calls = counted.solver, [0]
+    frame = solver._frame
+
+    def counting_frame(lo: Any, hi: Any, data: Any) -> tuple[Any, ...]:
+        *head, level_fn = frame(lo, hi, data)
+
+        def fn(z: Any) -> Any:
+            jax.debug.callback(lambda: calls.__setitem__(0, calls[0] + 1))
+            return level_fn(z)
+
+        return (*head, fn)
+
+    solver._frame = counting_frame  # type: ignore[method-assign]
+    counted.plan(scene)  # compiles
+    calls[0] = 0
+    plan = counted.plan(scene)
+    evals = calls[0]
+    timed = Planner(case_planner_config("time-scale", starts=1))
+    timed.plan(scene)
+    wall = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        timed.plan(scene)
+        wall.append((time.perf_counter() - t0) * 1e3)
+    data = timed._local(scene)
+
+    def levels(z: Any, d: Any) -> Any:
+        return timed.solver._frame(timed.lo, timed.hi, d)[4](z)
+
+    z0 = jnp.full(timed.lo.shape, 0.5)
+    fwd = _loop_us(levels, z0, data)
+    vg = _loop_us(jax.grad(lambda z, d: jnp.sum(levels(z, d))), z0, data)
+    it = plan.iterations
+    row = {"agents": int(np.sum(scene.agent_mask)), "iterations": it, "evaluations": evals,
+           "value_grad_us": vg, "trial_us": fwd, "floor_ms": it * (vg + fwd) / 1e3,
+           "evaluations_ms": (it * vg + (evals - it) * fwd) / 1e3,
+           "plan_ms": float(np.median(wall))}
+    print(f"floor agents={row['agents']} iterations={it} evaluations={evals} "
+          f"value+grad={vg:.1f} us trial={fwd:.1f} us floor={row['floor_ms']:.2f} ms "
+          f"evaluations={row['evaluations_ms']:.2f} ms plan={row['plan_ms']:.2f} ms",
+          flush=True)
+    return [row]

@@ -169,3 +169,18 @@ def test_traffic_decisions_equal_those_of_the_plain_corner_distances() -> None:
         b = new.plan(scene)
         assert a.rank == b.rank
         np.testing.assert_allclose(b.u, a.u, rtol=0, atol=1e-9)
+
+
+def test_floor_row_counts_every_evaluation_of_a_plan() -> None:
+    """``bench planner``'s floor row: each iteration is one value with its gradient and
+    1 to max_ls line-search trials, and the plan's iterations are the schedule's."""
+    from lexsumo.bench.planner_speed import floor_rows
+    from lexsumo.driving.cases import get_case, perceive
+
+    case = get_case("jaywalker-infeasible")
+    (row,) = floor_rows(perceive(case, case.ego0), reps=1)
+    it = row["iterations"]
+    assert 12 <= it <= 30  # rho = 5 from 1 to 1e8: 12 raises, then at most max_iter
+    assert 2 * it <= row["evaluations"] <= 5 * it + 1
+    assert row["value_grad_us"] > row["trial_us"] > 0
+    assert row["floor_ms"] <= row["evaluations_ms"]
