@@ -35,21 +35,19 @@ def start_points(x0: Any, lo: Any, hi: Any, seed: Any, k: int, scale: float,
     ``m`` (traced int, optional): only the first ``m`` rows of ``x0 (K, n)`` are given,
     the others padding; the same starts as ``x0[:m]`` without recompiling for each m."""
     x0 = jnp.atleast_2d(x0)
-    r = x0.shape[0]
+    r, n = x0.shape
+    m = r if m is None else m
+    if r < k:  # padding rows: never selected below
+        x0 = jnp.concatenate([x0, jnp.zeros((k - r, n))], axis=0)
     x0c = jnp.clip(x0, lo, hi)
-    if m is None and k == r:
-        return x0c
     key = jax.random.PRNGKey(seed)
     ku, kn = jax.random.split(key)
-    n = x0.shape[1]
     fin = jnp.isfinite(lo) & jnp.isfinite(hi)
     u = jax.random.uniform(ku, (k - 1, n), dtype=jnp.float64)
     box = jnp.where(fin, lo, 0.0) + u * jnp.where(fin, hi - lo, 0.0)
     noise = jax.random.normal(kn, (k - 1, n), dtype=jnp.float64)
     noisy = jnp.clip(x0[0] + scale * noise, lo, hi)
     draws = jnp.where(fin, box, noisy)  # (K - 1, n): row i >= 1 of the starts is draw i - 1
-    if m is None:
-        return jnp.concatenate([x0c, draws[r - 1:]], axis=0)
     rows = jnp.concatenate([x0c[:1], draws], axis=0)  # (K, n)
     return jnp.where((jnp.arange(k) < m)[:, None], x0c, rows)
 

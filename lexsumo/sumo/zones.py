@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from lexsumo.sumo.lanes import ego_lane
 from lexsumo.sumo.network import NetworkGeometry
 from lexsumo.sumo.polyline import project
 
@@ -60,9 +61,9 @@ def yield_zones(sumo: Any, net: NetworkGeometry, ego_id: str, vehicles: dict[str
     crept into the zone of a stream, stood in it and planned collisions)."""
     try:
         links = sumo.vehicle.getNextLinks(ego_id)
-        cur = sumo.vehicle.getLaneID(ego_id)
     except Exception:  # noqa: BLE001
         return []
+    cur = ego_lane(sumo, ego_id)
     # (internal lane, has priority, link length m) of the next two links; on an
     # unregulated junction the crossings of the lane the ego is on still bind
     # (getNextLinks lists only the links after it)
